@@ -1,0 +1,23 @@
+# The host tool.  Every cli/*.cpp except main.cpp goes into bn_host, a static
+# library the tests link too (log and CSV I/O, GeographicLib wrappers, the
+# subcommands); main.cpp only dispatches.
+file(GLOB bn_host_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM bn_host_srcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(bn_host STATIC ${bn_host_srcs})
+target_include_directories(bn_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(bn_host PUBLIC borenav::borenav ${GeographicLib_LIBRARIES})
+target_compile_options(bn_host PRIVATE ${BN_CXX_WARNINGS})
+target_compile_definitions(bn_host PUBLIC BORENAV_VERSION="${PROJECT_VERSION}")
+
+add_executable(borenav_cli main.cpp)
+set_target_properties(borenav_cli PROPERTIES OUTPUT_NAME borenav)
+target_link_libraries(borenav_cli PRIVATE bn_host)
+target_compile_options(borenav_cli PRIVATE ${BN_CXX_WARNINGS})
+install(TARGETS borenav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `cmake --workflow --preset demo` builds this target: the README's main job.
+add_custom_target(demo
+  COMMAND borenav_cli --version
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
+  COMMENT "borenav demo")

@@ -1,0 +1,59 @@
+// borenav: the command-line tool.  `borenav COMMAND [options]`; main only
+// dispatches to the subcommands of commands.h.
+#include <cstdio>
+#include <cstring>
+
+#include "commands.h"
+
+namespace {
+
+int cmd_help(int, char **);
+
+struct command {
+  const char *name;
+  int (*run)(int, char **);
+  const char *summary;
+};
+
+const command commands[] = {
+  /* one line per subcommand, kept in this order */
+  {"help", cmd_help, "list the commands"},
+};
+
+void usage(FILE *f)
+{
+  std::fprintf(f,
+               "usage: borenav COMMAND [options]   (borenav COMMAND --help for its options)\n"
+               "commands:\n");
+  for (const command &c : commands) std::fprintf(f, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(f, "  --version  print the version\n");
+}
+
+int cmd_help(int, char **)
+{
+  usage(stdout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) {
+    usage(stderr);
+    return bn::EXIT_USAGE;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("borenav %s\n", BORENAV_VERSION);
+    return 0;
+  }
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(stdout);
+    return 0;
+  }
+  for (const command &c : commands)
+    if (!std::strcmp(argv[1], c.name)) return c.run(argc - 1, argv + 1);
+  std::fprintf(stderr, "borenav: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return bn::EXIT_USAGE;
+}

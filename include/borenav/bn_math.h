@@ -1,0 +1,119 @@
+/**
+ * @file bn_math.h
+ * @brief 3-vectors, 3x3 matrices, unit quaternions, Euler angles and
+ *        rotation vectors.
+ *
+ * Storage: a vector is `bn_real v[3]`; a matrix is `bn_real C[3][3]`,
+ * row-major, `C[i][j]` = row i, column j (R11 = C[0][0]); a quaternion is
+ * `bn_real q[4]` stored SCALAR FIRST, q = [q0, q1, q2, q3] = q0 + q1 i +
+ * q2 j + q3 k, Hamilton product (i j = k).
+ *
+ * Rotations are named a2b: `q_b2l` maps body coordinates to local-level
+ * coordinates, v_l = q_b2l * v_b * q_b2l^-1, and `C_b2l` is the matching DCM
+ * R_b^l, v_l = C_b2l v_b.  Compositions: C_a2c = C_b2c C_a2b and
+ * q_a2c = q_b2c * q_a2b.
+ *
+ * Euler angles follow ../conventions (docs/conventions.md): azimuth psi
+ * (heading of body y from true North, positive East), pitch theta (about
+ * body x, nose up), roll phi (about body y, right side down);
+ * R_b^l = Rz(-psi) Rx(theta) Ry(phi).
+ *
+ * Output arguments may alias inputs unless a function says otherwise.
+ */
+#ifndef BORENAV_BN_MATH_H
+#define BORENAV_BN_MATH_H
+
+#include "bn_config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- 3-vectors ------------------------------------------------------------ */
+void bn_v3_set(bn_real out[3], bn_real x, bn_real y, bn_real z);
+void bn_v3_copy(bn_real out[3], const bn_real a[3]);
+void bn_v3_add(const bn_real a[3], const bn_real b[3], bn_real out[3]);
+void bn_v3_sub(const bn_real a[3], const bn_real b[3], bn_real out[3]);
+void bn_v3_scale(const bn_real a[3], bn_real s, bn_real out[3]);
+/** out = a + s b */
+void bn_v3_axpy(const bn_real a[3], bn_real s, const bn_real b[3], bn_real out[3]);
+bn_real bn_v3_dot(const bn_real a[3], const bn_real b[3]);
+/** out = a x b (out may alias a or b) */
+void bn_v3_cross(const bn_real a[3], const bn_real b[3], bn_real out[3]);
+bn_real bn_v3_norm(const bn_real a[3]);
+
+/* ---- 3x3 matrices (row-major) --------------------------------------------- */
+void bn_m3_identity(bn_real C[3][3]);
+void bn_m3_copy(bn_real out[3][3], const bn_real A[3][3]);
+/** out = A B (out may alias A or B) */
+void bn_m3_mul(const bn_real A[3][3], const bn_real B[3][3], bn_real out[3][3]);
+/** out = A^T (out may alias A) */
+void bn_m3_transpose(const bn_real A[3][3], bn_real out[3][3]);
+/** out = A v (out may alias v) */
+void bn_m3_mulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3]);
+/** out = A^T v (out may alias v) */
+void bn_m3_tmulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3]);
+/** skew-symmetric cross-product matrix: [v x] w = v x w */
+void bn_m3_skew(const bn_real v[3], bn_real out[3][3]);
+
+/* ---- unit quaternions (scalar first) -------------------------------------- */
+void bn_q_identity(bn_real q[4]);
+/** Hamilton product out = p * q (out may alias p or q) */
+void bn_q_mul(const bn_real p[4], const bn_real q[4], bn_real out[4]);
+/** conjugate (the inverse of a unit quaternion) */
+void bn_q_conj(const bn_real q[4], bn_real out[4]);
+/**
+ * Normalise to unit length, sign chosen so q0 >= 0.
+ * @return BN_OK; BN_E_SINGULAR if |q| is zero or not finite (q untouched).
+ */
+bn_status bn_q_normalize(bn_real q[4]);
+/** out = q * [0, v] * q^-1 : with q = q_a2b, maps v_a to v_b */
+void bn_q_rotate(const bn_real q[4], const bn_real v[3], bn_real out[3]);
+/**
+ * Rotation-vector exponential: the quaternion of a rotation by |rv| about
+ * rv/|rv|, q = [cos(|rv|/2), sin(|rv|/2) rv/|rv|]; series near zero so the
+ * result is exact to rounding for any |rv| (including 0).
+ */
+void bn_q_from_rotvec(const bn_real rv[3], bn_real q[4]);
+/**
+ * Rotation-vector logarithm, the inverse of bn_q_from_rotvec: |rv| in
+ * [0, pi] (q and -q give the same rotation vector).
+ */
+void bn_q_to_rotvec(const bn_real q[4], bn_real rv[3]);
+/** DCM of q = q_a2b: C_a2b, v_b = C v_a */
+void bn_q_to_dcm(const bn_real q[4], bn_real C[3][3]);
+/** Quaternion of an orthonormal DCM (Shepperd's method; q0 >= 0). */
+void bn_dcm_to_q(const bn_real C[3][3], bn_real q[4]);
+/** Re-orthonormalise a DCM that drifted (via its quaternion). */
+void bn_dcm_orthonormalize(bn_real C[3][3]);
+
+/* ---- Euler angles (conventions.md) ---------------------------------------- */
+/**
+ * C_b2l = R_b^l = Rz(-psi) Rx(theta) Ry(phi) from pitch theta, roll phi,
+ * azimuth psi (rad).
+ */
+void bn_euler_to_dcm(bn_real pitch_rad, bn_real roll_rad, bn_real azimuth_rad,
+                     bn_real C_b2l[3][3]);
+/**
+ * pitch = asin(R32), roll = atan2(-R31, R33), azimuth = atan2(R12, R22) in
+ * [0, 2 pi).  Near pitch = +-90 deg roll and azimuth are not separable:
+ * there the function splits the combined angle with roll = 0 and returns
+ * BN_FLAGGED.
+ * @param tol_rad  distance of pitch from +-90 deg below which the result is
+ *                 flagged (e.g. 1e-3 rad)
+ * @return BN_OK, or BN_FLAGGED near the singularity
+ */
+bn_status bn_dcm_to_euler(const bn_real C_b2l[3][3], bn_real tol_rad,
+                          bn_real *pitch_rad, bn_real *roll_rad,
+                          bn_real *azimuth_rad);
+
+/* ---- angles ----------------------------------------------------------------- */
+/** wrap to [0, 2 pi) */
+bn_real bn_wrap_2pi(bn_real a_rad);
+/** wrap to [-pi, pi) */
+bn_real bn_wrap_pi(bn_real a_rad);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* BORENAV_BN_MATH_H */

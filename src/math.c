@@ -1,0 +1,297 @@
+/* bn_math: vectors, matrices, quaternions, Euler angles (see bn_math.h). */
+#include "borenav/bn_math.h"
+
+void bn_v3_set(bn_real out[3], bn_real x, bn_real y, bn_real z)
+{
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+void bn_v3_copy(bn_real out[3], const bn_real a[3])
+{
+  out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
+}
+
+void bn_v3_add(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
+}
+
+void bn_v3_sub(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] - b[0]; out[1] = a[1] - b[1]; out[2] = a[2] - b[2];
+}
+
+void bn_v3_scale(const bn_real a[3], bn_real s, bn_real out[3])
+{
+  out[0] = a[0] * s; out[1] = a[1] * s; out[2] = a[2] * s;
+}
+
+void bn_v3_axpy(const bn_real a[3], bn_real s, const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] + s * b[0]; out[1] = a[1] + s * b[1]; out[2] = a[2] + s * b[2];
+}
+
+bn_real bn_v3_dot(const bn_real a[3], const bn_real b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+void bn_v3_cross(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  bn_real x = a[1] * b[2] - a[2] * b[1];
+  bn_real y = a[2] * b[0] - a[0] * b[2];
+  bn_real z = a[0] * b[1] - a[1] * b[0];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+bn_real bn_v3_norm(const bn_real a[3])
+{
+  return bn_sqrt(bn_v3_dot(a, a));
+}
+
+void bn_m3_identity(bn_real C[3][3])
+{
+  int i, j;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) C[i][j] = (i == j) ? BN_R(1.0) : BN_R(0.0);
+}
+
+void bn_m3_copy(bn_real out[3][3], const bn_real A[3][3])
+{
+  int i, j;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) out[i][j] = A[i][j];
+}
+
+void bn_m3_mul(const bn_real A[3][3], const bn_real B[3][3], bn_real out[3][3])
+{
+  bn_real t[3][3];
+  int i, j;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      t[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
+  bn_m3_copy(out, (const bn_real(*)[3])t);
+}
+
+void bn_m3_transpose(const bn_real A[3][3], bn_real out[3][3])
+{
+  bn_real t[3][3];
+  int i, j;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) t[i][j] = A[j][i];
+  bn_m3_copy(out, (const bn_real(*)[3])t);
+}
+
+void bn_m3_mulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
+{
+  bn_real x = A[0][0] * v[0] + A[0][1] * v[1] + A[0][2] * v[2];
+  bn_real y = A[1][0] * v[0] + A[1][1] * v[1] + A[1][2] * v[2];
+  bn_real z = A[2][0] * v[0] + A[2][1] * v[1] + A[2][2] * v[2];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+void bn_m3_tmulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
+{
+  bn_real x = A[0][0] * v[0] + A[1][0] * v[1] + A[2][0] * v[2];
+  bn_real y = A[0][1] * v[0] + A[1][1] * v[1] + A[2][1] * v[2];
+  bn_real z = A[0][2] * v[0] + A[1][2] * v[1] + A[2][2] * v[2];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+void bn_m3_skew(const bn_real v[3], bn_real out[3][3])
+{
+  out[0][0] = BN_R(0.0); out[0][1] = -v[2];     out[0][2] = v[1];
+  out[1][0] = v[2];      out[1][1] = BN_R(0.0); out[1][2] = -v[0];
+  out[2][0] = -v[1];     out[2][1] = v[0];      out[2][2] = BN_R(0.0);
+}
+
+void bn_q_identity(bn_real q[4])
+{
+  q[0] = BN_R(1.0); q[1] = BN_R(0.0); q[2] = BN_R(0.0); q[3] = BN_R(0.0);
+}
+
+void bn_q_mul(const bn_real p[4], const bn_real q[4], bn_real out[4])
+{
+  bn_real w = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
+  bn_real x = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
+  bn_real y = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
+  bn_real z = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
+  out[0] = w; out[1] = x; out[2] = y; out[3] = z;
+}
+
+void bn_q_conj(const bn_real q[4], bn_real out[4])
+{
+  out[0] = q[0]; out[1] = -q[1]; out[2] = -q[2]; out[3] = -q[3];
+}
+
+bn_status bn_q_normalize(bn_real q[4])
+{
+  bn_real n = bn_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  bn_real s;
+  int i;
+  if (!(n > BN_R(0.0)) || !bn_isfinite(n)) return BN_E_SINGULAR;
+  s = (q[0] < BN_R(0.0)) ? -BN_R(1.0) / n : BN_R(1.0) / n;
+  for (i = 0; i < 4; ++i) q[i] *= s;
+  return BN_OK;
+}
+
+void bn_q_rotate(const bn_real q[4], const bn_real v[3], bn_real out[3])
+{
+  /* v' = v + 2 q0 (u x v) + 2 u x (u x v), u = vector part */
+  bn_real u[3], t[3], t2[3];
+  u[0] = q[1]; u[1] = q[2]; u[2] = q[3];
+  bn_v3_cross(u, v, t);
+  bn_v3_scale(t, BN_R(2.0), t);
+  bn_v3_cross(u, t, t2);
+  out[0] = v[0] + q[0] * t[0] + t2[0];
+  out[1] = v[1] + q[0] * t[1] + t2[1];
+  out[2] = v[2] + q[0] * t[2] + t2[2];
+}
+
+void bn_q_from_rotvec(const bn_real rv[3], bn_real q[4])
+{
+  bn_real a2 = bn_v3_dot(rv, rv);
+  bn_real a = bn_sqrt(a2);
+  bn_real c, s; /* s = sin(a/2)/a */
+  if (a < BN_R(1e-3)) {
+    /* Taylor series; truncation below 1e-18 relative for a < 1e-3 */
+    c = BN_R(1.0) - a2 / BN_R(8.0) + a2 * a2 / BN_R(384.0);
+    s = BN_R(0.5) - a2 / BN_R(48.0) + a2 * a2 / BN_R(3840.0);
+  } else {
+    c = bn_cos(BN_R(0.5) * a);
+    s = bn_sin(BN_R(0.5) * a) / a;
+  }
+  q[0] = c; q[1] = s * rv[0]; q[2] = s * rv[1]; q[3] = s * rv[2];
+}
+
+void bn_q_to_rotvec(const bn_real q[4], bn_real rv[3])
+{
+  bn_real w = q[0], x = q[1], y = q[2], z = q[3];
+  bn_real vn, ang, k;
+  if (w < BN_R(0.0)) { w = -w; x = -x; y = -y; z = -z; }
+  vn = bn_sqrt(x * x + y * y + z * z);
+  ang = BN_R(2.0) * bn_atan2(vn, w); /* in [0, pi] */
+  if (vn < BN_R(1e-6)) {
+    /* 2 atan(vn/w)/vn ~ (2/w)(1 - vn^2/(3 w^2)) */
+    k = (BN_R(2.0) / w) * (BN_R(1.0) - vn * vn / (BN_R(3.0) * w * w));
+  } else {
+    k = ang / vn;
+  }
+  rv[0] = k * x; rv[1] = k * y; rv[2] = k * z;
+}
+
+void bn_q_to_dcm(const bn_real q[4], bn_real C[3][3])
+{
+  bn_real w = q[0], x = q[1], y = q[2], z = q[3];
+  C[0][0] = w * w + x * x - y * y - z * z;
+  C[0][1] = BN_R(2.0) * (x * y - w * z);
+  C[0][2] = BN_R(2.0) * (x * z + w * y);
+  C[1][0] = BN_R(2.0) * (x * y + w * z);
+  C[1][1] = w * w - x * x + y * y - z * z;
+  C[1][2] = BN_R(2.0) * (y * z - w * x);
+  C[2][0] = BN_R(2.0) * (x * z - w * y);
+  C[2][1] = BN_R(2.0) * (y * z + w * x);
+  C[2][2] = w * w - x * x - y * y + z * z;
+}
+
+void bn_dcm_to_q(const bn_real C[3][3], bn_real q[4])
+{
+  /* Shepperd: pick the largest of 4 q_i^2 to avoid cancellation. */
+  bn_real tr = C[0][0] + C[1][1] + C[2][2];
+  bn_real d[4];
+  bn_real s;
+  int i, imax = 0;
+  d[0] = BN_R(1.0) + tr;
+  d[1] = BN_R(1.0) + C[0][0] - C[1][1] - C[2][2];
+  d[2] = BN_R(1.0) - C[0][0] + C[1][1] - C[2][2];
+  d[3] = BN_R(1.0) - C[0][0] - C[1][1] + C[2][2];
+  for (i = 1; i < 4; ++i)
+    if (d[i] > d[imax]) imax = i;
+  s = BN_R(0.5) * bn_sqrt(d[imax]); /* = |q_imax| */
+  switch (imax) {
+  case 0:
+    q[0] = s;
+    q[1] = (C[2][1] - C[1][2]) / (BN_R(4.0) * s);
+    q[2] = (C[0][2] - C[2][0]) / (BN_R(4.0) * s);
+    q[3] = (C[1][0] - C[0][1]) / (BN_R(4.0) * s);
+    break;
+  case 1:
+    q[1] = s;
+    q[0] = (C[2][1] - C[1][2]) / (BN_R(4.0) * s);
+    q[2] = (C[0][1] + C[1][0]) / (BN_R(4.0) * s);
+    q[3] = (C[0][2] + C[2][0]) / (BN_R(4.0) * s);
+    break;
+  case 2:
+    q[2] = s;
+    q[0] = (C[0][2] - C[2][0]) / (BN_R(4.0) * s);
+    q[1] = (C[0][1] + C[1][0]) / (BN_R(4.0) * s);
+    q[3] = (C[1][2] + C[2][1]) / (BN_R(4.0) * s);
+    break;
+  default:
+    q[3] = s;
+    q[0] = (C[1][0] - C[0][1]) / (BN_R(4.0) * s);
+    q[1] = (C[0][2] + C[2][0]) / (BN_R(4.0) * s);
+    q[2] = (C[1][2] + C[2][1]) / (BN_R(4.0) * s);
+    break;
+  }
+  (void)bn_q_normalize(q);
+}
+
+void bn_dcm_orthonormalize(bn_real C[3][3])
+{
+  bn_real q[4];
+  bn_dcm_to_q((const bn_real(*)[3])C, q);
+  bn_q_to_dcm(q, C);
+}
+
+void bn_euler_to_dcm(bn_real pitch_rad, bn_real roll_rad, bn_real azimuth_rad,
+                     bn_real C[3][3])
+{
+  bn_real sth = bn_sin(pitch_rad), cth = bn_cos(pitch_rad);
+  bn_real sph = bn_sin(roll_rad), cph = bn_cos(roll_rad);
+  bn_real sps = bn_sin(azimuth_rad), cps = bn_cos(azimuth_rad);
+  /* R_b^l = Rz(-psi) Rx(theta) Ry(phi), written out as in conventions.md */
+  C[0][0] = cps * cph + sps * sth * sph;
+  C[0][1] = sps * cth;
+  C[0][2] = cps * sph - sps * sth * cph;
+  C[1][0] = -sps * cph + cps * sth * sph;
+  C[1][1] = cps * cth;
+  C[1][2] = -sps * sph - cps * sth * cph;
+  C[2][0] = -cth * sph;
+  C[2][1] = sth;
+  C[2][2] = cth * cph;
+}
+
+bn_status bn_dcm_to_euler(const bn_real C[3][3], bn_real tol_rad, bn_real *pitch_rad,
+                          bn_real *roll_rad, bn_real *azimuth_rad)
+{
+  bn_real s = C[2][1];
+  bn_real c = bn_sqrt(C[2][0] * C[2][0] + C[2][2] * C[2][2]); /* cos(pitch) >= 0 */
+  bn_real pitch = bn_atan2(s, c); /* better conditioned than asin near +-90 */
+  if (c < bn_sin(tol_rad)) {
+    /* gimbal lock: only azimuth - roll (pitch +90) or azimuth + roll
+     * (pitch -90) is defined; report roll = 0 and that combined angle. */
+    *pitch_rad = pitch;
+    *roll_rad = BN_R(0.0);
+    *azimuth_rad = bn_wrap_2pi(bn_atan2(-C[1][0], C[0][0]));
+    return BN_FLAGGED;
+  }
+  *pitch_rad = pitch;
+  *roll_rad = bn_atan2(-C[2][0], C[2][2]);
+  *azimuth_rad = bn_wrap_2pi(bn_atan2(C[0][1], C[1][1]));
+  return BN_OK;
+}
+
+bn_real bn_wrap_2pi(bn_real a)
+{
+  bn_real r = bn_fmod(a, BN_TWO_PI);
+  if (r < BN_R(0.0)) r += BN_TWO_PI;
+  if (r >= BN_TWO_PI) r -= BN_TWO_PI; /* r = -tiny + 2 pi rounds to 2 pi */
+  return r;
+}
+
+bn_real bn_wrap_pi(bn_real a)
+{
+  bn_real r = bn_wrap_2pi(a + BN_PI) - BN_PI;
+  return r;
+}
