@@ -1,0 +1,56 @@
+// table_io.h: the one CSV table format of borenav (docs/formats.md):
+// a header line of column names (units in the names: t_s, md_m, inc_deg),
+// comma-separated numeric rows, '#' comment lines and blank lines skipped,
+// CRLF accepted.  Every cell is parsed exactly (std::from_chars) and must be a
+// finite number; a bad cell stops the read with "file:line: reason".
+#ifndef BN_CLI_TABLE_IO_H
+#define BN_CLI_TABLE_IO_H
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace bn {
+
+struct table {
+  std::string path;                     // as given ("-" for stdin)
+  std::vector<std::string> cols;        // header names, in file order
+  std::vector<std::vector<double>> rows;
+  std::vector<long> line_no;            // source line of each row (1-based)
+  int col(const std::string &name) const;  // index of a column, -1 when absent
+};
+
+// Read a whole table ("-" = stdin).  On failure returns false with err set to
+// "file:line: reason" (line 0 when the file cannot be opened or is empty).
+bool read_table(const std::string &path, table &t, std::string &err);
+
+// Parse one CSV line into numbers; false with a reason when a cell is not a
+// finite number or the count differs from ncols (ncols < 0: any count).
+bool parse_csv_numbers(const char *line, std::size_t len, long ncols,
+                       std::vector<double> &out, std::string &reason);
+
+// Exact parse of one number (the whole of [b, e)); false if it is not a
+// finite number.
+bool parse_double(const char *b, const char *e, double &v);
+
+struct column {
+  std::string name;  // with its unit suffix
+  int decimals;      // fixed decimals written
+};
+
+// Writes a table with a fixed number of decimals per column.
+class table_writer {
+ public:
+  table_writer(std::FILE *f, std::vector<column> cols);
+  void header();
+  void row(const double *values);  // cols().size() values
+  const std::vector<column> &cols() const { return cols_; }
+
+ private:
+  std::FILE *f_;
+  std::vector<column> cols_;
+  std::string buf_;
+};
+
+}  // namespace bn
+#endif
