@@ -19,6 +19,10 @@
  * R_b^l = Rz(-psi) Rx(theta) Ry(phi).
  *
  * Output arguments may alias inputs unless a function says otherwise.
+ *
+ * C99 note: a non-const `bn_real C[3][3]` does not convert implicitly to the
+ * `const bn_real C[3][3]` parameters below (C2X fixes this); pass it as
+ * `(const bn_real(*)[3])C`, as src/ does.
  */
 #ifndef BORENAV_BN_MATH_H
 #define BORENAV_BN_MATH_H

@@ -5,6 +5,11 @@
  *
  * State: geodetic latitude, longitude, ellipsoidal height; ENU velocity v_l;
  * attitude q_b2l (scalar first, v_l = q_b2l * v_b * q_b2l^-1).
+ * Position and attitude are stored in compensated form (a value plus a small
+ * residual) so that the float build keeps what a plain float update loses:
+ * at 400 Hz a resting tool turns by 1.8e-7 rad and moves 2e-5 m per step at
+ * 30 m/h, near or below a float's resolution of a unit quaternion (6e-8) and
+ * of a latitude (0.4 m).
  *
  * @par Equations (Savage 1998, Titterton & Weston ch. 3 and 11, Groves ch. 5)
  * Step k covers (t_{k-1}, t_k], dt = t_k - t_{k-1}; dtheta_k, dv_k are the
@@ -13,14 +18,23 @@
  *    phi_k = dtheta_k + (1/12) dtheta_{k-1} x dtheta_k   (two-sample coning),
  *    zeta_k = (w_ie_l + w_el_l)(t_{k-1/2}) dt,
  *    q_b2l(k) = exp(-zeta_k) * q_b2l(k-1) * exp(phi_k),
- *    exp() the rotation-vector exponential of bn_q_from_rotvec().
+ *    exp() the rotation-vector exponential of bn_q_from_rotvec().  For
+ *    |phi_k| < BN_MECH_FOLD_RAD the same update is accumulated in the body-
+ *    frame residual: rho = log(exp(-C_l2b zeta) exp(phi)) and
+ *    rv_lo = log(exp(rv_lo) exp(rho)), both by second-order BCH
+ *    (a + b + a x b/2 + (a x (a x b) + b x (b x a))/12).
  *    The thesis's first-order form (cfg.first_order) instead integrates
  *    w_lb_b = dtheta/dt - C_l2b (w_ie_l + w_el_l):
  *    q += 0.5 q * [0, w_lb_b dt], then normalises.
  *  - Velocity:
- *    dv_rot = 0.5 dtheta_k x dv_k                       (rotation),
+ *    dv_rot = a dtheta_k x dv_k + b dtheta_k x (dtheta_k x dv_k)  (rotation,
+ *             a = (1-cos th)/th^2 ~ 1/2, b = (1 - sin th/th)/th^2 ~ 1/6,
+ *             th = |dtheta_k|; exact for constant rate and body force),
  *    dv_scul = (1/12)(dtheta_{k-1} x dv_k + dv_{k-1} x dtheta_k) (sculling),
- *    dv_f_l = (I - 0.5 [zeta_k x]) C_b2l(k-1) (dv_k + dv_rot + dv_scul),
+ *    dv_f_l = C (dv_k + dv_rot + dv_scul) - 1/2 zeta x C dv_k
+ *             - 1/3 zeta x C (dtheta_k x dv_k) + 1/6 zeta x (zeta x C dv_k),
+ *    C = C_b2l(k-1): the rotation of l within the step to second order (the
+ *    common (I - 0.5 [zeta x]) C (...) leaves a vertical bias at 1 Hz),
  *    v_l(k) = v_l(k-1) + dv_f_l + (g_l - (2 w_ie_l + w_el_l) x v_l) dt,
  *    the last term evaluated at mid-interval (extrapolated from the previous
  *    step), g_l = [0, 0, -g(lat, h)].
@@ -62,8 +76,17 @@ typedef struct {
   bn_real lat_rad, lon_rad, h_m; /**< geodetic position (rad, rad, m) */
   bn_real lat_lo, lon_lo, h_lo;  /**< compensation terms (same units) */
   bn_real v_l[3];                /**< velocity ENU (m/s) */
-  bn_real q_b2l[4];              /**< attitude, scalar first */
+  bn_real q_b2l[4];              /**< attitude reference, scalar first */
+  /** attitude residual: the attitude is q_b2l * exp(rv_lo), a small body-
+   *  frame rotation vector (rad, |rv_lo| < BN_MECH_FOLD_RAD) that carries slow
+   *  rotation at full precision; read the attitude with
+   *  bn_nav_state_attitude() */
+  bn_real rv_lo[3];
 } bn_nav_state;
+
+/** Residual rotation above which it is folded into q_b2l (rad); per-sample
+ *  rotations above it are applied to q_b2l directly. */
+#define BN_MECH_FOLD_RAD BN_R(1e-4)
 
 /** A mechanization instance; all state is here (caller-owned). */
 typedef struct {
@@ -100,6 +123,14 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s);
 void bn_nav_state_set(bn_nav_state *x, bn_real lat_rad, bn_real lon_rad, bn_real h_m,
                       const bn_real v_l[3], bn_real pitch_rad, bn_real roll_rad,
                       bn_real azimuth_rad);
+
+/** The full attitude q_b2l * exp(rv_lo), normalised (may alias x->q_b2l
+ *  only through bn_nav_state_fold). */
+void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4]);
+
+/** Fold the attitude residual into q_b2l (rv_lo becomes 0); call it before
+ *  correcting q_b2l from outside (an aiding filter). */
+void bn_nav_state_fold(bn_nav_state *x);
 
 /** Full-precision position (double, whatever bn_real is). */
 double bn_nav_state_lat(const bn_nav_state *x);
