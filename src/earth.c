@@ -54,6 +54,31 @@ void bn_earth_transport_rate_l(const bn_earth *E, bn_real lat_rad, bn_real h_m,
   w_el_l[2] = v_l[0] * bn_tan(lat_rad) / (N + h_m);
 }
 
+void bn_earth_local_eval(const bn_earth *E, bn_real lat_rad, bn_real h_m,
+                         const bn_real v_l[3], bn_earth_local *o)
+{
+  const double *c = E->g_a;
+  bn_real a = (bn_real)E->a_m, e2 = (bn_real)E->e2, we = (bn_real)E->we_rps;
+  bn_real s = bn_sin(lat_rad), co = bn_cos(lat_rad);
+  bn_real s2 = s * s;
+  bn_real w2 = BN_R(1.0) - e2 * s2;
+  bn_real w = bn_sqrt(w2);
+  bn_real N = a / w, M = a * (BN_R(1.0) - e2) / (w2 * w);
+  bn_real rn = BN_R(1.0) / (N + h_m);
+  o->sin_lat = s;
+  o->cos_lat = co;
+  o->M_m = M;
+  o->N_m = N;
+  o->g_mps2 = (bn_real)c[0] * (BN_R(1.0) + (bn_real)c[1] * s2 + (bn_real)c[2] * s2 * s2)
+              + ((bn_real)c[3] + (bn_real)c[4] * s2) * h_m + (bn_real)c[5] * h_m * h_m;
+  o->w_ie_l[0] = BN_R(0.0);
+  o->w_ie_l[1] = we * co;
+  o->w_ie_l[2] = we * s;
+  o->w_el_l[0] = -v_l[1] / (M + h_m);
+  o->w_el_l[1] = v_l[0] * rn;
+  o->w_el_l[2] = v_l[0] * (s / co) * rn;
+}
+
 void bn_earth_geodetic_to_ecef(const bn_earth *E, double lat, double lon, double h,
                                double xyz[3])
 {

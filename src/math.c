@@ -1,53 +1,14 @@
 /* bn_math: vectors, matrices, quaternions, Euler angles (see bn_math.h). */
 #include "borenav/bn_math.h"
 
-void bn_v3_set(bn_real out[3], bn_real x, bn_real y, bn_real z)
-{
-  out[0] = x; out[1] = y; out[2] = z;
-}
 
-void bn_v3_copy(bn_real out[3], const bn_real a[3])
-{
-  out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
-}
 
-void bn_v3_add(const bn_real a[3], const bn_real b[3], bn_real out[3])
-{
-  out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
-}
 
-void bn_v3_sub(const bn_real a[3], const bn_real b[3], bn_real out[3])
-{
-  out[0] = a[0] - b[0]; out[1] = a[1] - b[1]; out[2] = a[2] - b[2];
-}
 
-void bn_v3_scale(const bn_real a[3], bn_real s, bn_real out[3])
-{
-  out[0] = a[0] * s; out[1] = a[1] * s; out[2] = a[2] * s;
-}
 
-void bn_v3_axpy(const bn_real a[3], bn_real s, const bn_real b[3], bn_real out[3])
-{
-  out[0] = a[0] + s * b[0]; out[1] = a[1] + s * b[1]; out[2] = a[2] + s * b[2];
-}
 
-bn_real bn_v3_dot(const bn_real a[3], const bn_real b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
-void bn_v3_cross(const bn_real a[3], const bn_real b[3], bn_real out[3])
-{
-  bn_real x = a[1] * b[2] - a[2] * b[1];
-  bn_real y = a[2] * b[0] - a[0] * b[2];
-  bn_real z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x; out[1] = y; out[2] = z;
-}
 
-bn_real bn_v3_norm(const bn_real a[3])
-{
-  return bn_sqrt(bn_v3_dot(a, a));
-}
 
 void bn_m3_identity(bn_real C[3][3])
 {
@@ -82,21 +43,7 @@ void bn_m3_transpose(const bn_real A[3][3], bn_real out[3][3])
   bn_m3_copy(out, (const bn_real(*)[3])t);
 }
 
-void bn_m3_mulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
-{
-  bn_real x = A[0][0] * v[0] + A[0][1] * v[1] + A[0][2] * v[2];
-  bn_real y = A[1][0] * v[0] + A[1][1] * v[1] + A[1][2] * v[2];
-  bn_real z = A[2][0] * v[0] + A[2][1] * v[1] + A[2][2] * v[2];
-  out[0] = x; out[1] = y; out[2] = z;
-}
 
-void bn_m3_tmulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
-{
-  bn_real x = A[0][0] * v[0] + A[1][0] * v[1] + A[2][0] * v[2];
-  bn_real y = A[0][1] * v[0] + A[1][1] * v[1] + A[2][1] * v[2];
-  bn_real z = A[0][2] * v[0] + A[1][2] * v[1] + A[2][2] * v[2];
-  out[0] = x; out[1] = y; out[2] = z;
-}
 
 void bn_m3_skew(const bn_real v[3], bn_real out[3][3])
 {
@@ -110,14 +57,6 @@ void bn_q_identity(bn_real q[4])
   q[0] = BN_R(1.0); q[1] = BN_R(0.0); q[2] = BN_R(0.0); q[3] = BN_R(0.0);
 }
 
-void bn_q_mul(const bn_real p[4], const bn_real q[4], bn_real out[4])
-{
-  bn_real w = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
-  bn_real x = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
-  bn_real y = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
-  bn_real z = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
-  out[0] = w; out[1] = x; out[2] = y; out[3] = z;
-}
 
 void bn_q_conj(const bn_real q[4], bn_real out[4])
 {
@@ -153,10 +92,13 @@ void bn_q_from_rotvec(const bn_real rv[3], bn_real q[4])
   bn_real a2 = bn_v3_dot(rv, rv);
   bn_real a = bn_sqrt(a2);
   bn_real c, s; /* s = sin(a/2)/a */
-  if (a < BN_R(1e-3)) {
-    /* Taylor series; truncation below 1e-18 relative for a < 1e-3 */
-    c = BN_R(1.0) - a2 / BN_R(8.0) + a2 * a2 / BN_R(384.0);
-    s = BN_R(0.5) - a2 / BN_R(48.0) + a2 * a2 / BN_R(3840.0);
+  if (a < BN_R(0.05)) {
+    /* Taylor series to a^6: the first omitted terms, a^8/10321920 and
+     * a^8/185794560, are below 4e-17 relative for a < 0.05 (a 400 Hz
+     * sample at 1000 deg/s is 0.044 rad), and cheaper than sin and cos */
+    bn_real a4 = a2 * a2;
+    c = BN_R(1.0) - a2 / BN_R(8.0) + a4 / BN_R(384.0) - a4 * a2 / BN_R(46080.0);
+    s = BN_R(0.5) - a2 / BN_R(48.0) + a4 / BN_R(3840.0) - a4 * a2 / BN_R(645120.0);
   } else {
     c = bn_cos(BN_R(0.5) * a);
     s = bn_sin(BN_R(0.5) * a) / a;

@@ -50,10 +50,12 @@ static int bn_v3_finite(const bn_real v[3])
 
 static int bn_state_finite(const bn_nav_state *x)
 {
-  return bn_isfinite(x->lat_rad) && bn_isfinite(x->lon_rad) && bn_isfinite(x->h_m) &&
-         bn_isfinite(x->lat_lo) && bn_isfinite(x->lon_lo) && bn_isfinite(x->h_lo) &&
-         bn_v3_finite(x->v_l) && bn_isfinite(x->q_b2l[0]) && bn_isfinite(x->q_b2l[1]) &&
-         bn_isfinite(x->q_b2l[2]) && bn_isfinite(x->q_b2l[3]) && bn_v3_finite(x->rv_lo);
+  /* A NaN or infinity anywhere makes the sum NaN or infinite; the values
+   * are far from overflow (|lat|, |lon| < 4, |h| and |v| << 1e30). */
+  bn_real s = x->lat_rad + x->lon_rad + x->h_m + x->lat_lo + x->lon_lo + x->h_lo + x->v_l[0] +
+              x->v_l[1] + x->v_l[2] + x->q_b2l[0] + x->q_b2l[1] + x->q_b2l[2] + x->q_b2l[3] +
+              x->rv_lo[0] + x->rv_lo[1] + x->rv_lo[2];
+  return bn_isfinite(s);
 }
 
 void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4])
@@ -129,7 +131,8 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
   bn_nav_state x;
   bn_real dt, ex, M, N;
   bn_real lat_mid, h_mid, v_mid[3];
-  bn_real w_ie[3], w_el[3], w_il[3], zeta[3];
+  bn_real w_ie[3], w_il[3], zeta[3];
+  bn_earth_local el;
   bn_real C[3][3], dvb[3], t1[3], t2[3], dvl[3], cor[3];
   bn_real g, dlat, dlon, dh, vn_sum, q_full[4];
   int use_prev;
@@ -154,11 +157,11 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
   h_mid = x.h_m + ex * m->dh_prev;
   bn_v3_axpy(x.v_l, ex, m->dv_l_prev, v_mid);
 
-  bn_earth_rate_l(E, lat_mid, w_ie);
-  bn_earth_transport_rate_l(E, lat_mid, h_mid, v_mid, w_el);
-  bn_v3_add(w_ie, w_el, w_il);
+  bn_earth_local_eval(E, lat_mid, h_mid, v_mid, &el);
+  bn_v3_copy(w_ie, el.w_ie_l);
+  bn_v3_add(w_ie, el.w_el_l, w_il);
   bn_v3_scale(w_il, dt, zeta);
-  g = bn_earth_gravity(E, lat_mid, h_mid);
+  g = el.g_mps2;
 
   /* ---- velocity (uses the attitude at the start of the interval) ---- */
   bn_nav_state_attitude(&x, q_full);
@@ -171,9 +174,12 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
      * The second-order term matters at 1 Hz: for 1 deg/s it is
      * (w dt)^2 g / 6 ~ 5e-4 m/s per step. */
     bn_real th2 = bn_v3_dot(s->dtheta_b, s->dtheta_b), a, b;
-    if (th2 < BN_R(1e-4)) {
-      a = BN_R(0.5) - th2 / BN_R(24.0) + th2 * th2 / BN_R(720.0);
-      b = BN_R(1.0) / BN_R(6.0) - th2 / BN_R(120.0) + th2 * th2 / BN_R(5040.0);
+    if (th2 < BN_R(2.5e-3)) {
+      /* series to th^6 for th < 0.05: omitted terms < 1e-17 relative */
+      bn_real th4 = th2 * th2;
+      a = BN_R(0.5) - th2 / BN_R(24.0) + th4 / BN_R(720.0) - th4 * th2 / BN_R(40320.0);
+      b = BN_R(1.0) / BN_R(6.0) - th2 / BN_R(120.0) + th4 / BN_R(5040.0) -
+          th4 * th2 / BN_R(362880.0);
     } else {
       bn_real th = bn_sqrt(th2);
       a = (BN_R(1.0) - bn_cos(th)) / th2;
@@ -279,14 +285,15 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
   } else {
     dh = BN_R(0.5) * (m->x.v_l[2] + x.v_l[2]) * dt;
   }
+  /* The radii and cos(lat) come from the extrapolated mid-interval latitude:
+   * its error (second order in the step) changes M and N by e^2 times that,
+   * far below rounding. */
   h_mid = m->x.h_m + BN_R(0.5) * dh;
   vn_sum = m->x.v_l[1] + x.v_l[1];
-  bn_earth_radii(E, lat_mid, &M, &N);
+  M = el.M_m;
+  N = el.N_m;
   dlat = BN_R(0.5) * vn_sum * dt / (M + h_mid);
-  lat_mid = m->x.lat_rad + BN_R(0.5) * dlat;
-  bn_earth_radii(E, lat_mid, &M, &N);
-  dlat = BN_R(0.5) * vn_sum * dt / (M + h_mid);
-  dlon = BN_R(0.5) * (m->x.v_l[0] + x.v_l[0]) * dt / ((N + h_mid) * bn_cos(lat_mid));
+  dlon = BN_R(0.5) * (m->x.v_l[0] + x.v_l[0]) * dt / ((N + h_mid) * el.cos_lat);
   bn_nav_state_add_position(&x, dlat, dlon, dh);
 
   if (!bn_state_finite(&x)) return BN_E_STATE; /* m->x untouched */

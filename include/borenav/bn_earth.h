@@ -64,6 +64,25 @@ void bn_earth_rate_l(const bn_earth *E, bn_real lat_rad, bn_real w_ie_l[3]);
 void bn_earth_transport_rate_l(const bn_earth *E, bn_real lat_rad, bn_real h_m,
                                const bn_real v_l[3], bn_real w_el_l[3]);
 
+/** Everything the mechanization needs of the Earth at one point, from one
+ *  sine and one cosine of the latitude. */
+typedef struct {
+  bn_real sin_lat, cos_lat; /**< of the geodetic latitude */
+  bn_real M_m, N_m;         /**< meridian and prime-vertical radii (m) */
+  bn_real g_mps2;           /**< normal gravity magnitude (m/s^2) */
+  bn_real w_ie_l[3];        /**< Earth rate in l (rad/s) */
+  bn_real w_el_l[3];        /**< transport rate in l (rad/s) */
+} bn_earth_local;
+
+/**
+ * Evaluate radii, gravity, Earth rate and transport rate at (lat, h) with
+ * ENU velocity v_l: the same formulas as the single functions above
+ * (bn_earth_radii, bn_earth_gravity, bn_earth_rate_l,
+ * bn_earth_transport_rate_l), sharing one sin/cos.
+ */
+void bn_earth_local_eval(const bn_earth *E, bn_real lat_rad, bn_real h_m,
+                         const bn_real v_l[3], bn_earth_local *out);
+
 /**
  * Geodetic to ECEF (m).  In double whatever bn_real is: a float ECEF
  * coordinate resolves only about 0.5 m; these are not on the per-sample path.

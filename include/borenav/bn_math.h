@@ -33,18 +33,6 @@
 extern "C" {
 #endif
 
-/* ---- 3-vectors ------------------------------------------------------------ */
-void bn_v3_set(bn_real out[3], bn_real x, bn_real y, bn_real z);
-void bn_v3_copy(bn_real out[3], const bn_real a[3]);
-void bn_v3_add(const bn_real a[3], const bn_real b[3], bn_real out[3]);
-void bn_v3_sub(const bn_real a[3], const bn_real b[3], bn_real out[3]);
-void bn_v3_scale(const bn_real a[3], bn_real s, bn_real out[3]);
-/** out = a + s b */
-void bn_v3_axpy(const bn_real a[3], bn_real s, const bn_real b[3], bn_real out[3]);
-bn_real bn_v3_dot(const bn_real a[3], const bn_real b[3]);
-/** out = a x b (out may alias a or b) */
-void bn_v3_cross(const bn_real a[3], const bn_real b[3], bn_real out[3]);
-bn_real bn_v3_norm(const bn_real a[3]);
 
 /* ---- 3x3 matrices (row-major) --------------------------------------------- */
 void bn_m3_identity(bn_real C[3][3]);
@@ -53,17 +41,11 @@ void bn_m3_copy(bn_real out[3][3], const bn_real A[3][3]);
 void bn_m3_mul(const bn_real A[3][3], const bn_real B[3][3], bn_real out[3][3]);
 /** out = A^T (out may alias A) */
 void bn_m3_transpose(const bn_real A[3][3], bn_real out[3][3]);
-/** out = A v (out may alias v) */
-void bn_m3_mulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3]);
-/** out = A^T v (out may alias v) */
-void bn_m3_tmulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3]);
 /** skew-symmetric cross-product matrix: [v x] w = v x w */
 void bn_m3_skew(const bn_real v[3], bn_real out[3][3]);
 
 /* ---- unit quaternions (scalar first) -------------------------------------- */
 void bn_q_identity(bn_real q[4]);
-/** Hamilton product out = p * q (out may alias p or q) */
-void bn_q_mul(const bn_real p[4], const bn_real q[4], bn_real out[4]);
 /** conjugate (the inverse of a unit quaternion) */
 void bn_q_conj(const bn_real q[4], bn_real out[4]);
 /**
@@ -116,6 +98,88 @@ bn_status bn_dcm_to_euler(const bn_real C_b2l[3][3], bn_real tol_rad,
 bn_real bn_wrap_2pi(bn_real a_rad);
 /** wrap to [-pi, pi) */
 bn_real bn_wrap_pi(bn_real a_rad);
+
+
+/* ---- small vector and quaternion operations ---------------------------------
+ * static inline: they sit on every per-sample path, where a call costs more
+ * than the arithmetic.  Output arguments may alias inputs. */
+static inline void bn_v3_set(bn_real out[3], bn_real x, bn_real y, bn_real z)
+{
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+static inline void bn_v3_copy(bn_real out[3], const bn_real a[3])
+{
+  out[0] = a[0]; out[1] = a[1]; out[2] = a[2];
+}
+
+static inline void bn_v3_add(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] + b[0]; out[1] = a[1] + b[1]; out[2] = a[2] + b[2];
+}
+
+static inline void bn_v3_sub(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] - b[0]; out[1] = a[1] - b[1]; out[2] = a[2] - b[2];
+}
+
+static inline void bn_v3_scale(const bn_real a[3], bn_real s, bn_real out[3])
+{
+  out[0] = a[0] * s; out[1] = a[1] * s; out[2] = a[2] * s;
+}
+
+/** out = a + s b */
+static inline void bn_v3_axpy(const bn_real a[3], bn_real s, const bn_real b[3], bn_real out[3])
+{
+  out[0] = a[0] + s * b[0]; out[1] = a[1] + s * b[1]; out[2] = a[2] + s * b[2];
+}
+
+static inline bn_real bn_v3_dot(const bn_real a[3], const bn_real b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/** out = a x b */
+static inline void bn_v3_cross(const bn_real a[3], const bn_real b[3], bn_real out[3])
+{
+  bn_real x = a[1] * b[2] - a[2] * b[1];
+  bn_real y = a[2] * b[0] - a[0] * b[2];
+  bn_real z = a[0] * b[1] - a[1] * b[0];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+static inline bn_real bn_v3_norm(const bn_real a[3])
+{
+  return bn_sqrt(bn_v3_dot(a, a));
+}
+
+/** out = A v */
+static inline void bn_m3_mulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
+{
+  bn_real x = A[0][0] * v[0] + A[0][1] * v[1] + A[0][2] * v[2];
+  bn_real y = A[1][0] * v[0] + A[1][1] * v[1] + A[1][2] * v[2];
+  bn_real z = A[2][0] * v[0] + A[2][1] * v[1] + A[2][2] * v[2];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+/** out = A^T v */
+static inline void bn_m3_tmulv(const bn_real A[3][3], const bn_real v[3], bn_real out[3])
+{
+  bn_real x = A[0][0] * v[0] + A[1][0] * v[1] + A[2][0] * v[2];
+  bn_real y = A[0][1] * v[0] + A[1][1] * v[1] + A[2][1] * v[2];
+  bn_real z = A[0][2] * v[0] + A[1][2] * v[1] + A[2][2] * v[2];
+  out[0] = x; out[1] = y; out[2] = z;
+}
+
+/** Hamilton product out = p * q */
+static inline void bn_q_mul(const bn_real p[4], const bn_real q[4], bn_real out[4])
+{
+  bn_real w = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
+  bn_real x = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
+  bn_real y = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
+  bn_real z = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
+  out[0] = w; out[1] = x; out[2] = y; out[3] = z;
+}
 
 #ifdef __cplusplus
 }
