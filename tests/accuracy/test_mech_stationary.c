@@ -50,11 +50,12 @@ static double enu_dist(const bn_mech *m, double *de, double *dn, double *du)
 
 static double att_err(const bn_mech *m, double pitch, double roll, double azi)
 {
-  bn_real Ct[3][3], qt[4], qc[4], dq[4], rv[3];
+  bn_real Ct[3][3], qt[4], qc[4], dq[4], rv[3], q[4];
   bn_euler_to_dcm((bn_real)pitch, (bn_real)roll, (bn_real)azi, Ct);
   bn_dcm_to_q((const bn_real(*)[3])Ct, qt);
   bn_q_conj(qt, qc);
-  bn_q_mul(qc, m->x.q_b2l, dq);
+  bn_nav_state_attitude(&m->x, q); /* the reference times the residual */
+  bn_q_mul(qc, q, dq);
   bn_q_to_rotvec(dq, rv);
   return (double)bn_v3_norm(rv);
 }
@@ -99,9 +100,10 @@ static void stationary(double rate_hz, double T)
   check_near(label, maxu, 0.0, BN_REAL_IS_FLOAT ? 100.0 : 0.01, 0.0);
   snprintf(label, sizeof label, "stationary %g Hz %g s: attitude err rad", rate_hz, T);
   /* float: the attitude follows the float position error through the
-   * transport rate (0.65 m / R ~ 1e-7 rad) plus per-step rounding of the
-   * quaternion product (6e-8 rad/step random walk: 60 steps^0.5 ... 1e-5) */
-  check_near(label, att_err(&m, pitch, roll, azi), 0.0, BN_REAL_IS_FLOAT ? 2e-4 : 1e-6, 0.0);
+   * transport rate: up to 3 m / R = 5e-7 rad (measured 3.9e-7 at 400 Hz,
+   * 1.1e-8 at 1 Hz); the residual rv_lo keeps the per-step rounding of the
+   * quaternion out (without it: 1.8e-3 rad).  2e-6 bounds it. */
+  check_near(label, att_err(&m, pitch, roll, azi), 0.0, BN_REAL_IS_FLOAT ? 2e-6 : 1e-6, 0.0);
 }
 
 static void schuler(void)

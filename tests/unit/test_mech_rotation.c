@@ -141,13 +141,18 @@ static double run_constant_rate(int axis, double rate_hz, double T, int first_or
   }
   rot_matrix(u, w * (double)n * dt, R);
   m3d_mul(C0, R, Ct);
-  bn_q_to_dcm(m.x.q_b2l, Ce);
+  {
+    bn_real q[4];
+    bn_nav_state_attitude(&m.x, q);
+    bn_q_to_dcm(q, Ce);
+  }
   return dcm_angle(Ce, Ct);
 }
 
 /* classical coning for T s: returns the attitude error about the cone axis
  * z (rad, signed: the z part of the rotation vector of C_est^T C_true) */
-static double run_coning(double alpha, double W, double rate_hz, double T, int coning)
+static double run_coning(double alpha, double W, double rate_hz, double T, int coning,
+                         int first_order)
 {
   double dt = 1.0 / rate_hz, sa = sin(alpha), ca = cos(alpha), g = 9.8;
   bn_mech m;
@@ -159,6 +164,7 @@ static double run_coning(double alpha, double W, double rate_hz, double T, int c
   int i, j;
   cfg.earth.we_rps = 0.0; /* l is then an inertial frame */
   cfg.coning = (uint8_t)coning;
+  cfg.first_order = (uint8_t)first_order;
   cfg.hold_height = 1;
   cfg.hold_height_m = 0;
   bn_nav_state_set(&x0, (bn_real)lat0, BN_R(0.0), BN_R(0.0), v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
@@ -184,7 +190,11 @@ static double run_coning(double alpha, double W, double rate_hz, double T, int c
   rot_matrix(ez, -W * (double)n * dt, At);
   m3d_mul(A, B, tmp);
   m3d_mul(tmp, At, Ct);
-  bn_q_to_dcm(m.x.q_b2l, Ce);
+  {
+    bn_real q[4];
+    bn_nav_state_attitude(&m.x, q);
+    bn_q_to_dcm(q, Ce);
+  }
   {
     double Rm[3][3];
     int k2;
@@ -242,13 +252,21 @@ int main(void)
      * i.e. W a^2 (W dt)^4 / 60. */
     double alpha = 1.0 * M_PI / 180.0, W = 2.0 * M_PI, rate = 100.0;
     double Wdt = W / rate;
-    double d_off = fabs(run_coning(alpha, W, rate, 60.0, 0) - run_coning(alpha, W, rate, 20.0, 0)) / 40.0;
-    double d_on = fabs(run_coning(alpha, W, rate, 60.0, 1) - run_coning(alpha, W, rate, 20.0, 1)) / 40.0;
+    double d_off = fabs(run_coning(alpha, W, rate, 60.0, 0, 0) - run_coning(alpha, W, rate, 20.0, 0, 0)) / 40.0;
+    double d_on = fabs(run_coning(alpha, W, rate, 60.0, 1, 0) - run_coning(alpha, W, rate, 20.0, 1, 0)) / 40.0;
+    double d_fo = fabs(run_coning(alpha, W, rate, 60.0, 0, 1) - run_coning(alpha, W, rate, 20.0, 0, 1)) / 40.0;
     double th_off = W * alpha * alpha * Wdt * Wdt / 12.0;
     double th_on = W * alpha * alpha * Wdt * Wdt * Wdt * Wdt / 60.0;
     printf("coning drift: uncorrected %.4e rad/s (theory %.4e), corrected %.4e rad/s "
            "(theory %.4e), ratio %.1f (theory %.1f)\n", d_off, th_off, d_on, th_on, d_off / d_on,
            th_off / th_on);
+    /* The thesis's first-order update: each step's quaternion increment
+     * 0.5 q [0, dtheta] is the rotation dtheta to first order and, like the
+     * uncorrected exact update, ignores the coning term; its drift is
+     * reported beside the others and must not be better than the uncorrected
+     * exact update (to 5 %). */
+    printf("coning drift: thesis first-order %.4e rad/s\n", d_fo);
+    check_true("first-order coning drift >= 0.95 x uncorrected exact", d_fo >= 0.95 * d_off);
     /* 5 %: the small-angle theory neglects relative O(alpha^2, (W dt)^2) ~ 4e-3 */
     check_near("coning drift uncorrected vs theory (rad/s)", d_off, th_off, 0.0, 0.05);
     if (!BN_REAL_IS_FLOAT) {
