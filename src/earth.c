@@ -1,8 +1,11 @@
 /* bn_earth: WGS84 Earth model (see bn_earth.h). */
 #include "borenav/bn_earth.h"
 
+/* e^2 = f (2 - f) with f = 1/298.257223563, to double precision.  The
+ * 12-digit 6.69437999014e-3 of conventions.md is the same number rounded; its
+ * 1.3e-15 rounding moved ECEF z by up to 8e-9 m against GeographicLib. */
 static const bn_earth bn_wgs84 = {
-  6378137.0, 6.69437999014e-3, 7.292115e-5,
+  6378137.0, 6.694379990141317e-3, 7.292115e-5,
   { 9.7803267715, 0.0052790414, 0.0000232718, -0.000003087691089,
     0.000000004397731, 0.000000000000721 }
 };
