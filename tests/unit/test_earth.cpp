@@ -33,7 +33,7 @@ bn_real R(double x) { return static_cast<bn_real>(x); }
 
 // Relative tolerance of a bn_real closed form of a few operations (a sqrt, a
 // division, a sine): each rounds by eps/2; 8 eps covers them with margin.
-// Measured maxima: double <= 2.3e-16, float <= 1.3e-7 relative.
+// Measured maxima: double <= 1.5e-16, float <= 1.4e-7 relative.
 const double TOL_REL = 8 * EPS_R;
 
 // C_e2l from GeographicLib: Forward's M maps ENU components to ECEF ones
@@ -179,7 +179,7 @@ void test_gravity()
 {
   const bn_earth *E = bn_earth_wgs84();
   const NormalGravity &G = NormalGravity::WGS84();
-  double emax = 0, lat_at = 0, h_at = 0, e_up = 0;
+  double emax = 0, lat_at = 0, h_at = 0, e_up = 0, gy_max = 0;
   for (int ilat = 0; ilat <= 360; ++ilat)          // 0 .. 90 deg, 0.25 deg steps
     for (int ih = -1000; ih <= 10000; ih += 50) {  // -1000 .. 10000 m
       bn_real lat = R(ilat * 0.25 * DEG), h = R(ih);
@@ -189,9 +189,13 @@ void test_gravity()
       double d = std::fabs(g - std::hypot(gy, gz));
       if (d > emax) { emax = d; lat_at = D(lat) / DEG; h_at = D(h); }
       e_up = std::max(e_up, std::fabs(g + gz));  // against the Up component alone
+      gy_max = std::max(gy_max, std::fabs(gy));
     }
   std::printf("measured: max |g_thesis - |gamma_WGS84|| = %.4g m/s^2 at lat %.2f deg, h %.0f m\n",
               emax, lat_at, h_at);
+  // g_l = [0, 0, -g] leaves out the northward component of normal gravity
+  // off the ellipsoid (zero on it): report its size for docs/earth.md
+  std::printf("measured: max |gamma_north| (left out of g_l) = %.4g m/s^2\n", gy_max);
 #if BN_REAL_IS_FLOAT
   // float adds the rounding of a 9.8 m/s^2 sum of a few terms, about two
   // ulp(9.8) = 1.9e-6 on top of the 2.1e-6; measured 4.2e-6 (0.4 ugal-level,
