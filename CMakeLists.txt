@@ -43,9 +43,9 @@ if(BORENAV_REAL_FLOAT)
   target_compile_definitions(borenav PUBLIC BORENAV_REAL_FLOAT=1)
   set(BN_PC_CFLAGS "-DBORENAV_REAL_FLOAT=1")
 endif()
-find_library(BN_LIBM m)
-if(BN_LIBM)
-  target_link_libraries(borenav PUBLIC ${BN_LIBM})
+# libm by name, not by path, so the exported target is portable
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  target_link_libraries(borenav PUBLIC m)
   set(BN_PC_LIBS "-lm")
 endif()
 
@@ -70,8 +70,12 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/borenavConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/borenavConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/borenavConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/borenav)
+# relocatable: the prefix is found from the .pc file's own directory
+file(RELATIVE_PATH BN_PC_UP ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
+     ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" BN_PC_UP "${BN_PC_UP}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/borenav.pc CONTENT [[
-prefix=@CMAKE_INSTALL_PREFIX@
+prefix=${pcfiledir}/@BN_PC_UP@
 libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
 includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
 

@@ -91,8 +91,9 @@ void bn_earth_geodetic_to_ecef(const bn_earth *E, double lat_rad, double lon_rad
                                double h_m, double xyz_m[3]);
 /**
  * ECEF to geodetic by Bowring's method with two Newton refinements:
- * better than 1e-9 m in height and 1e-15 rad in latitude for |h| < 1e5 m
- * (tested against GeographicLib's Geocentric).
+ * better than 5e-9 m in height (the rounding floor of a 6.4e6 m double is
+ * 9.3e-10 m) and 1e-15 rad in latitude for |h| < 1e5 m (tested against
+ * GeographicLib's Geocentric).
  */
 void bn_earth_ecef_to_geodetic(const bn_earth *E, const double xyz_m[3],
                                double *lat_rad, double *lon_rad, double *h_m);

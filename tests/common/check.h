@@ -17,7 +17,7 @@ static int bn_check_fail_count = 0;
 static int bn_check_count = 0;
 static int bn_check_verbose = 1;
 
-static int check_near(const char *label, double got, double want, double abs_tol,
+static inline int check_near(const char *label, double got, double want, double abs_tol,
                       double rel_tol)
 {
   double err = fabs(got - want);
@@ -32,7 +32,7 @@ static int check_near(const char *label, double got, double want, double abs_tol
 }
 
 /* a boolean condition, printed like check_near */
-static int check_true(const char *label, int cond)
+static inline int check_true(const char *label, int cond)
 {
   ++bn_check_count;
   if (!cond) ++bn_check_fail_count;
@@ -40,7 +40,7 @@ static int check_true(const char *label, int cond)
   return cond;
 }
 
-static int check_failures(void)
+static inline int check_failures(void)
 {
   printf("%d checks, %d failed\n", bn_check_count, bn_check_fail_count);
   return bn_check_fail_count;
