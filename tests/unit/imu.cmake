@@ -1,0 +1,11 @@
+# The IMU error model's tests (issue 6) link the host library bn_host.
+foreach(t test_rng test_imu_spec test_imu_model test_allan)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE bn_host)
+  endif()
+endforeach()
+foreach(t test_imu_allan_recovery test_imu_calibration)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE bn_host)
+  endif()
+endforeach()
