@@ -18,6 +18,7 @@ struct command {
 const command commands[] = {
   /* one line per subcommand, kept in this order */
   {"help", cmd_help, "list the commands"},
+  {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
 };
 
 void usage(FILE *f)
