@@ -1,8 +1,11 @@
 /* bn_earth: WGS84 Earth model (see bn_earth.h). */
 #include "borenav/bn_earth.h"
 
+/* e^2 = f (2 - f) with f = 1/298.257223563, to double precision.  The
+ * 12-digit 6.69437999014e-3 of conventions.md is the same number rounded; its
+ * 1.3e-15 rounding moved ECEF z by up to 8e-9 m against GeographicLib. */
 static const bn_earth bn_wgs84 = {
-  6378137.0, 6.69437999014e-3, 7.292115e-5,
+  6378137.0, 6.694379990141317e-3, 7.292115e-5,
   { 9.7803267715, 0.0052790414, 0.0000232718, -0.000003087691089,
     0.000000004397731, 0.000000000000721 }
 };
@@ -52,6 +55,31 @@ void bn_earth_transport_rate_l(const bn_earth *E, bn_real lat_rad, bn_real h_m,
   w_el_l[0] = -v_l[1] / (M + h_m);
   w_el_l[1] = v_l[0] / (N + h_m);
   w_el_l[2] = v_l[0] * bn_tan(lat_rad) / (N + h_m);
+}
+
+void bn_earth_local_eval(const bn_earth *E, bn_real lat_rad, bn_real h_m,
+                         const bn_real v_l[3], bn_earth_local *o)
+{
+  const double *c = E->g_a;
+  bn_real a = (bn_real)E->a_m, e2 = (bn_real)E->e2, we = (bn_real)E->we_rps;
+  bn_real s = bn_sin(lat_rad), co = bn_cos(lat_rad);
+  bn_real s2 = s * s;
+  bn_real w2 = BN_R(1.0) - e2 * s2;
+  bn_real w = bn_sqrt(w2);
+  bn_real N = a / w, M = a * (BN_R(1.0) - e2) / (w2 * w);
+  bn_real rn = BN_R(1.0) / (N + h_m);
+  o->sin_lat = s;
+  o->cos_lat = co;
+  o->M_m = M;
+  o->N_m = N;
+  o->g_mps2 = (bn_real)c[0] * (BN_R(1.0) + (bn_real)c[1] * s2 + (bn_real)c[2] * s2 * s2)
+              + ((bn_real)c[3] + (bn_real)c[4] * s2) * h_m + (bn_real)c[5] * h_m * h_m;
+  o->w_ie_l[0] = BN_R(0.0);
+  o->w_ie_l[1] = we * co;
+  o->w_ie_l[2] = we * s;
+  o->w_el_l[0] = -v_l[1] / (M + h_m);
+  o->w_el_l[1] = v_l[0] * rn;
+  o->w_el_l[2] = v_l[0] * (s / co) * rn;
 }
 
 void bn_earth_geodetic_to_ecef(const bn_earth *E, double lat, double lon, double h,
