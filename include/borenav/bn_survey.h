@@ -16,21 +16,25 @@
  *
  * @par Precision of the survey math
  * The survey listing is computed on the host in double whatever bn_real is:
- * the minimum-curvature functions with the suffix `_d` take and return double
- * in every build (as bn_earth.h does for ECEF).  The bn_real functions
- * (no suffix) are the same source instantiated for bn_real (src/survey_mc.inc
- * is compiled once per type), for core code that works per station or per
- * sample in float.  Measured on ISCWSA test well #1 (tests/unit/test_survey_precision.c,
- * float build): a float32 minimum curvature that also ACCUMULATES TVD in
- * float drifts up to 0.47 mm from the double result (and then misses the
- * published 2-decimal TVD by 5.1 mm, of which 4.9 mm is the table's own
- * rounding); with float increments and the compensated (Neumaier) running
- * sum that bn_survey_next() keeps in bn_survey_station, the drift is 0.19 mm,
- * the resolution of a float32 TVD of 3.5 km.  The per-course increments
- * themselves are good to a few micrometres in float: the loss is in the
- * running sum.  So: core float station math keeps its position in a
- * bn_survey_station (compensated); anything that needs better than ~0.5 ulp
- * of the position (a listing, a golden file) uses the `_d` functions.
+ * the minimum-curvature functions with the suffix `_d` take and return
+ * double in every build (as bn_earth.h does for ECEF).  The bn_real functions
+ * (no suffix) are the same source, src/survey_mc.inc, compiled a second time
+ * for bn_real, for core code that works per station or per sample in float.
+ * Measured on the ISCWSA test wells (tests/unit/test_survey_iscwsa.cpp in
+ * the float build; docs/survey.md): a float32 minimum curvature whose
+ * running TVD is a plain float sum drifts from the double result by up to
+ * 0.47 mm (#1), 0.89 mm (#2), 1.45 mm (#3), and misses the published TVD of
+ * #1 by 5.1 mm, 4.9 mm of which is the table's own 2-decimal rounding (double
+ * misses by 4.9 mm too).  The loss is in the running sum, not the per-course
+ * increments (good to micrometres): bn_survey_next() therefore keeps the
+ * position of a bn_survey_station as a compensated (Neumaier) sum, which
+ * cuts the drift to 0.19, 0.18, 0.15 mm; on #1 that is exactly what double
+ * arithmetic on the station angles rounded to float gives (0.19 mm), i.e.
+ * the input's quantisation.  Rule: core float station math keeps positions
+ * in bn_survey_station (compensated) and feeds it angles as precise as it
+ * has them; a listing or golden file uses the `_d` functions.  On a
+ * Cortex-M4F (single-precision FPU) the `_d` functions run in software
+ * double: fine at station rate, and dropped by --gc-sections when unused.
  *
  * All functions are reentrant and use no heap and no stdio.
  */

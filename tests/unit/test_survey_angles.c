@@ -154,6 +154,32 @@ static void test_boresight(void)
   test_round_trip(&off, "boresighted");
 }
 
+/* MTF in general: GTF plus the angle from the magnetic-north projection to
+ * the high side, atan2(sin(A - D), cos I cos(A - D)) (closed form from the
+ * geometry of t, h and rho = t x h) */
+static void test_mtf_closed_form(void)
+{
+  const double decl = 13.0 * D2R;
+  bn_survey_tool_cfg cfg = bn_survey_tool_cfg_default();
+  bn_survey_tool tool;
+  int n;
+  cfg.declination_rad = (bn_real)decl;
+  bn_survey_tool_init(&tool, &cfg);
+  for (n = 0; n < 200; ++n) {
+    double inc = (0.5 + 120.0 * urand()) * D2R, azi = 360.0 * urand() * D2R;
+    double gtf = 360.0 * urand() * D2R;
+    bn_real C[3][3];
+    bn_survey_angles a;
+    bn_survey_dcm_from_angles(&tool, (bn_real)inc, (bn_real)azi, (bn_real)gtf, C);
+    bn_survey_angles_from_dcm(&tool, CC(C), &a);
+    bn_check_verbose = (n < 2);
+    check_near("MTF = GTF + atan2(sin(A-D), cos I cos(A-D))",
+               dang(a.mtf_rad, gtf + atan2(sin(azi - decl), cos(inc) * cos(azi - decl))), 0.0,
+               TOL_NEARVERT, 0.0);
+    bn_check_verbose = 1;
+  }
+}
+
 static void test_tool_init_errors(void)
 {
   bn_survey_tool_cfg cfg = bn_survey_tool_cfg_default();
@@ -362,6 +388,7 @@ int main(void)
   test_round_trip(&tool, "default");
   test_round_trip(&ytool, "y-axis");
   test_euler_oracle(&tool);
+  test_mtf_closed_form();
   test_boresight();
   test_williamson(&tool, "default");
   test_williamson(&ytool, "y-axis");
