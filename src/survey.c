@@ -32,7 +32,9 @@
 #undef MC_ATAN2
 #undef MC_FABS
 
-/* bn_real, compensated position sums: per-station / per-sample core use */
+/* bn_real, compensated position sums: per-station / per-sample core use.
+ * In the double build this is a second double copy of the object code (the
+ * station types differ); the source stays one. */
 #define MC_T bn_real
 #define MC_FN(name) name
 #define MC_STATION bn_survey_station

@@ -360,7 +360,9 @@ bn_status bn_survey_station_init(bn_survey_station *s, bn_real md_m, bn_real inc
  * @brief bn_real version of bn_survey_next_d(): s2 gets s1's position plus
  *        the course increments, summed with compensation (Neumaier: the
  *        rounding error of each addition is carried in comp_m).
- * @param[in]     s1  previous station
+ * @param[in]     s1  previous station, made by bn_survey_station_init(),
+ *                    bn_survey_next() or bn_survey_interp() (its position is
+ *                    read from sum_m/comp_m, not from tvd_m/north_m/east_m)
  * @param[in,out] s2  md_m, inc_rad, azi_rad in; position (and sum/comp) out
  * @param[out]    c   the course, or NULL
  * @return as bn_survey_mincurv_d(); s2 untouched on error.
