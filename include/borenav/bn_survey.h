@@ -34,7 +34,8 @@
  * in bn_survey_station (compensated) and feeds it angles as precise as it
  * has them; a listing or golden file uses the `_d` functions.  On a
  * Cortex-M4F (single-precision FPU) the `_d` functions run in software
- * double: fine at station rate, and dropped by --gc-sections when unused.
+ * double (speed not measured on target; a station comes every few minutes),
+ * and dropped by --gc-sections when unused.
  *
  * All functions are reentrant and use no heap and no stdio.
  */
