@@ -36,7 +36,7 @@ const char *const survey_help =
     "  --tie-on MD,INC,AZI,TVD,N,E\n"
     "                       the tie-on station: measured depth, inclination (deg),\n"
     "                       azimuth (deg), TVD, north, east; lengths in --units.\n"
-    "                       The listing starts there; plan stations at or above the\n"
+    "                       The listing starts there; plan stations with MD <= the\n"
     "                       tie-on MD are skipped (their count is reported on\n"
     "                       stderr).  Default: the first station, at TVD = N = E = 0.\n"
     "  --vs-azimuth DEG     azimuth of the vertical section plane (degrees from true\n"
