@@ -1,0 +1,233 @@
+/**
+ * @file bn_ekf.h
+ * @brief Closed-loop error-state extended Kalman filter around the
+ *        mechanization (bn_mech.h): 15 states, or 21 with scale factors.
+ *
+ * @par Error state (all errors are estimate minus truth)
+ *   x = [dr_l (3, m ENU), dv_l (3, m/s ENU), phi (3, rad, l frame),
+ *        db_a (3, m/s^2 body), db_g (3, rad/s body),
+ *        ds_a (3, 1), ds_g (3, 1)]                (the last six optional)
+ * with the attitude error phi defined by C_b2l_est = (I - [phi x]) C_b2l
+ * (Titterton & Weston 2004, sec. 12.3), and the sensors compensated as
+ * f_c = (f_meas - b_a_est)/(1 + s_a_est) per axis, likewise the gyros.
+ *
+ * @par Continuous error dynamics (ENU; Titterton & Weston eq. 12.6-12.8,
+ *      Groves 2013 sec. 14.2, written for estimate-minus-truth errors)
+ *   d(dr)/dt  = dv
+ *   d(dv)/dt  = [f_l x] phi - C db_a - C diag(f_b) ds_a
+ *               - [(2 w_ie + w_el) x] dv + (2 g / R) dr_U e_U
+ *   d(phi)/dt = -[w_il x] phi + dw_el(dv) + C db_g + C diag(w_b) ds_g
+ *   d(db)/dt  = -db / tau + w_b     (first-order Gauss-Markov)
+ *   d(ds)/dt  = 0 (random constant)
+ * with dw_el(dv) = [-dvN/(M+h), dvE/(N+h), dvE tan(lat)/(N+h)],
+ * C = C_b2l, f_l = C f_b.
+ *
+ * @par Discretisation (stated)
+ * The mechanization calls bn_ekf_accumulate() every sample; it sums the
+ * sample's C dv, C dtheta-weighted terms and dt, so that at each prediction
+ * (bn_ekf_predict(), at a configurable interval T, e.g. 0.1 s) the interval's
+ * mean F is known.  Phi = I + F T + (F T)^2 / 2; the noise enters by the
+ * trapezoid rule, P = Phi (P + Qd/2) Phi^T + Qd/2, Qd = G Qc G^T T with
+ * Qc = diag(VRW^2, ARW^2, 2 sigma_ba^2/tau_a, 2 sigma_bg^2/tau_g).
+ *
+ * @par Updates
+ * Sequential scalar updates (no matrix inverse), each in Joseph form
+ * P = (I - K h) P (I - K h)^T + K R K^T (computed in O(n^2) for a row h),
+ * symmetrised, with per-state variance floors.  Every update returns its
+ * innovation, innovation variance and normalised test ratio
+ * nu^2 / (S gate); a ratio above 1 rejects it (BN_REJECTED).  Corrections
+ * accumulate in x until bn_ekf_feedback() moves them into the navigation
+ * state and the sensor compensation, then x is reset to zero.
+ *
+ * No heap: all matrices live in the instance (about 4 n^2 reals: 14 kB in
+ * double, 7 kB in float for n = 21).
+ */
+#ifndef BORENAV_BN_EKF_H
+#define BORENAV_BN_EKF_H
+
+#include "bn_config.h"
+#include "bn_mech.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** State indices (first element of each 3-block). */
+enum {
+  BN_EKF_POS = 0,  /**< dr_l, m */
+  BN_EKF_VEL = 3,  /**< dv_l, m/s */
+  BN_EKF_ATT = 6,  /**< phi, rad */
+  BN_EKF_BA = 9,   /**< accelerometer bias error, m/s^2 */
+  BN_EKF_BG = 12,  /**< gyro bias error, rad/s */
+  BN_EKF_SA = 15,  /**< accelerometer scale-factor error, 1 */
+  BN_EKF_SG = 18,  /**< gyro scale-factor error, 1 */
+  BN_EKF_NMAX = 21
+};
+
+/** Health flags (bit field), see bn_ekf_health(). */
+enum {
+  BN_EKF_HEALTH_OK = 0,
+  BN_EKF_HEALTH_NOT_PD = 1,    /**< a variance <= 0 or a correlation beyond +-1 */
+  BN_EKF_HEALTH_NANINF = 2,    /**< P or x not finite */
+  BN_EKF_HEALTH_QUAT = 4       /**< attitude quaternion norm drifted */
+};
+
+/** Noise model and initial uncertainty; units in the member names.
+ *  Per-axis values are body x, y, z. */
+typedef struct {
+  uint8_t scale_states;        /**< 1: 21 states with scale factors, 0: 15 */
+  bn_real vrw_mps_rts[3];      /**< accelerometer velocity random walk (m/s/sqrt(s)) */
+  bn_real arw_rad_rts[3];      /**< gyro angle random walk (rad/sqrt(s)) */
+  bn_real ba_sigma_mps2[3];    /**< accel bias (Gauss-Markov) sigma (m/s^2) */
+  bn_real ba_tau_s[3];         /**< accel bias correlation time (s) */
+  bn_real bg_sigma_rps[3];     /**< gyro bias sigma (rad/s) */
+  bn_real bg_tau_s[3];         /**< gyro bias correlation time (s) */
+  bn_real sa_sigma[3];         /**< accel scale factor sigma (1) */
+  bn_real sg_sigma[3];         /**< gyro scale factor sigma (1) */
+  bn_real p0_pos_m[3];         /**< initial position sigma ENU (m) */
+  bn_real p0_vel_mps[3];       /**< initial velocity sigma ENU (m/s) */
+  bn_real p0_att_rad[3];       /**< initial attitude sigma (E, N tilt, U azimuth) (rad) */
+  bn_real p0_ba_scale;         /**< initial accel bias sigma / ba_sigma (1) */
+  bn_real p0_bg_scale;         /**< initial gyro bias sigma / bg_sigma (1) */
+  bn_real floor_var[BN_EKF_NMAX]; /**< variance floors, per state (unit^2) */
+  bn_real gate;                /**< chi-square gate on nu^2/S (1 dof): 16 = 4 sigma */
+} bn_ekf_cfg;
+
+/** The result of one scalar update (PX4 EKF2 style). */
+typedef struct {
+  bn_real innov;       /**< nu = z - h x (measurement units) */
+  bn_real innov_var;   /**< S = h P h^T + R */
+  bn_real test_ratio;  /**< nu^2 / (S gate); > 1 is rejected */
+  bn_status status;    /**< BN_OK, BN_REJECTED, or an error */
+} bn_ekf_innov;
+
+/** Per-interval sums the prediction needs (filled by bn_ekf_accumulate). */
+typedef struct {
+  bn_real T_s;          /**< sum of dt (s) */
+  bn_real f_l_dt[3];    /**< sum of C dv (m/s): T times the mean f_l */
+  bn_real C_dt[3][3];   /**< sum of C dt (s) */
+  bn_real Cf_dt[3][3];  /**< sum of C diag(dv) (m/s): for scale factors */
+  bn_real Cw_dt[3][3];  /**< sum of C diag(dtheta) (rad) */
+  bn_real w_il_dt[3];   /**< sum of w_il dt (rad) */
+  bn_real w_c_dt[3];    /**< sum of (2 w_ie + w_el) dt (rad) */
+} bn_ekf_accum;
+
+/** The filter instance (caller-owned). */
+typedef struct {
+  bn_ekf_cfg cfg;
+  uint8_t n;                            /**< 15 or 21 */
+  bn_real x[BN_EKF_NMAX];               /**< error state, reset by feedback */
+  bn_real P[BN_EKF_NMAX][BN_EKF_NMAX];  /**< covariance */
+  bn_real Phi[BN_EKF_NMAX][BN_EKF_NMAX];/**< workspace: transition matrix */
+  bn_real W[BN_EKF_NMAX][BN_EKF_NMAX];  /**< workspace */
+  bn_real F[BN_EKF_NMAX][BN_EKF_NMAX];  /**< workspace: mean F times T */
+  bn_ekf_accum acc;                     /**< sums since the last prediction */
+  /* sensor compensation the filter maintains (totals, not errors) */
+  bn_real b_a_mps2[3];                  /**< accel bias estimate (m/s^2) */
+  bn_real b_g_rps[3];                   /**< gyro bias estimate (rad/s) */
+  bn_real s_a[3];                       /**< accel scale-factor estimate (1) */
+  bn_real s_g[3];                       /**< gyro scale-factor estimate (1) */
+  uint32_t n_predict, n_update, n_reject;
+} bn_ekf;
+
+/** Defaults for an LN-200-class IMU (docs/filter.md lists them with sources):
+ *  VRW 0.07 m/s/sqrt(h), ARW 0.07 deg/sqrt(h), accel bias 300 ug (1 h),
+ *  gyro bias 1 deg/h (1 h), scale factors off, gate 16 (4 sigma). */
+bn_ekf_cfg bn_ekf_cfg_default(void);
+
+/**
+ * Initialise: x = 0, P = diag(p0^2), compensation zero.
+ * @return BN_OK; BN_E_ARG for NULL or a non-positive sigma/tau;
+ *         BN_E_NANINF for a non-finite value.
+ */
+bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg);
+
+/**
+ * Compensate one raw sample with the filter's current bias and scale
+ * estimates: dtheta_c = (dtheta - b_g dt) / (1 + s_g), likewise dv.
+ * out may alias in.
+ */
+void bn_ekf_compensate(const bn_ekf *f, const bn_sample *in, bn_sample *out);
+
+/**
+ * Add one mechanization step to the interval sums; call it with the
+ * compensated sample and the state before the step.  Cheap (about 60 flops).
+ */
+void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E,
+                       const bn_sample *s);
+
+/**
+ * Propagate P over the accumulated interval (Phi from the mean F, see the
+ * file comment), then clear the sums.
+ * @return BN_OK; BN_FLAGGED if the interval was empty (nothing done);
+ *         BN_E_STATE if P became non-finite (P restored is not attempted:
+ *         check bn_ekf_health()).
+ */
+bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E);
+
+/**
+ * Generic sequential scalar update z = h x + v, v ~ N(0, R), with the dense
+ * row h (length n).  Gated: nu^2/(S gate) > 1 rejects (no change).
+ * @param gate  chi-square threshold, <= 0 for the configured one
+ * @return BN_OK, BN_REJECTED, BN_E_ARG (R <= 0), BN_E_NANINF, BN_E_SINGULAR (S <= 0)
+ */
+bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_real R,
+                        bn_real gate, bn_ekf_innov *info);
+
+/**
+ * Zero-velocity update: three scalar updates of z = v_est (ENU), R = sigma^2.
+ * info may be NULL or an array of 3.
+ * @return the worst status of the three (errors < REJECTED < OK)
+ */
+bn_status bn_ekf_update_zupt(bn_ekf *f, const bn_nav_state *x, bn_real sigma_mps,
+                             bn_ekf_innov info[3]);
+
+/**
+ * Zero angular rate relative to the Earth while stationary (ZARU), with the
+ * gyrocompassing coupling: z = w_c - C_est^T w_ie_l, w_c the mean compensated
+ * body rate over the stationary window; h_bg = -I, h_phi = C^T [w_ie x].
+ * @param w_mean_b  mean compensated rate over the window (rad/s, body)
+ * @param sigma_rps 1-sigma of that mean (ARW / sqrt(window))
+ */
+bn_status bn_ekf_update_zaru(bn_ekf *f, const bn_nav_state *x, const bn_earth *E,
+                             const bn_real w_mean_b[3], bn_real sigma_rps,
+                             bn_ekf_innov info[3]);
+
+/** Height: z = h_est - h_meas (m), h_dr = e_U. */
+bn_status bn_ekf_update_height(bn_ekf *f, const bn_nav_state *x, double h_meas_m,
+                               bn_real sigma_m, bn_ekf_innov *info);
+
+/**
+ * Velocity in body axes, component by component (the borehole constraint
+ * and along-hole speed build on it): z_i = (C_est^T v_est)_i - v_b_meas_i,
+ * h_v = C^T (row i), h_phi = -(C^T [v x]) (row i).  mask: bit i set to use
+ * axis i.
+ */
+bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
+                                      const bn_real v_b_meas_mps[3], const bn_real sigma_mps[3],
+                                      unsigned mask, bn_ekf_innov info[3]);
+
+/** Position in the local ENU frame at the current point: z = dr measured as
+ *  (est - meas) in metres E, N, U; mask as above. */
+bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],
+                                 const bn_real sigma_m[3], unsigned mask,
+                                 bn_ekf_innov info[3]);
+
+/**
+ * Move the estimated errors into the navigation state and the sensor
+ * compensation, then reset x to zero: position -= dr (through M, N), v -= dv,
+ * q_b2l = exp(phi) * q_b2l (after folding the mechanization's residual),
+ * b_est -= db, s_est -= ds.
+ */
+void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E);
+
+/** Health flags of P, x and the attitude (BN_EKF_HEALTH_*). */
+unsigned bn_ekf_health(const bn_ekf *f, const bn_nav_state *x);
+
+/** 1-sigma of state i (sqrt of P[i][i]). */
+bn_real bn_ekf_sigma(const bn_ekf *f, int i);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* BORENAV_BN_EKF_H */

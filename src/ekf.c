@@ -1,0 +1,502 @@
+/* bn_ekf: closed-loop error-state EKF (equations in bn_ekf.h). */
+#include "borenav/bn_ekf.h"
+
+#include <stddef.h>
+
+#include "borenav/bn_earth.h"
+#include "borenav/bn_math.h"
+
+#define BN_SQ(x) ((x) * (x))
+
+bn_ekf_cfg bn_ekf_cfg_default(void)
+{
+  bn_ekf_cfg c;
+  int i;
+  /* LN-200 class (thesis Table 2.1 and Table 3.1; docs/filter.md):
+   * ARW 0.07 deg/sqrt(h), VRW 0.07 m/s/sqrt(h), gyro bias 1 deg/h,
+   * accel bias 300 micro-g, both as 1 h Gauss-Markov processes. */
+  const bn_real arw = BN_R(0.07) * BN_DEG / BN_R(60.0);
+  const bn_real vrw = BN_R(0.07) / BN_R(60.0);
+  const bn_real bg = BN_R(1.0) * BN_DEG / BN_R(3600.0);
+  const bn_real ba = BN_R(300e-6) * BN_R(9.80665);
+  c.scale_states = 0;
+  for (i = 0; i < 3; ++i) {
+    c.vrw_mps_rts[i] = vrw;
+    c.arw_rad_rts[i] = arw;
+    c.ba_sigma_mps2[i] = ba;
+    c.ba_tau_s[i] = BN_R(3600.0);
+    c.bg_sigma_rps[i] = bg;
+    c.bg_tau_s[i] = BN_R(3600.0);
+    c.sa_sigma[i] = BN_R(100e-6);
+    c.sg_sigma[i] = BN_R(100e-6);
+    c.p0_pos_m[i] = BN_R(0.01);
+    c.p0_vel_mps[i] = BN_R(0.01);
+    c.p0_att_rad[i] = BN_R(1e-3);
+  }
+  c.p0_att_rad[2] = BN_R(1e-2); /* azimuth: a coarse gyrocompass is ~0.5 deg */
+  c.p0_ba_scale = BN_R(1.0);
+  c.p0_bg_scale = BN_R(1.0);
+  /* Floors keep P positive definite in float over long stationary runs:
+   * a thousandth or less of the smallest sigma each state reaches in use. */
+  for (i = 0; i < 3; ++i) {
+    c.floor_var[BN_EKF_POS + i] = BN_R(1e-8);          /* (0.1 mm)^2 */
+    c.floor_var[BN_EKF_VEL + i] = BN_R(1e-10);         /* (10 um/s)^2 */
+    c.floor_var[BN_EKF_ATT + i] = BN_R(1e-14);         /* (0.1 urad)^2 */
+    c.floor_var[BN_EKF_BA + i] = BN_R(1e-12);          /* (1 um/s^2)^2 */
+    c.floor_var[BN_EKF_BG + i] = BN_R(1e-18);          /* (1e-9 rad/s)^2 */
+    c.floor_var[BN_EKF_SA + i] = BN_R(1e-14);
+    c.floor_var[BN_EKF_SG + i] = BN_R(1e-14);
+  }
+  c.gate = BN_R(16.0);
+  return c;
+}
+
+static int bn_pos(bn_real v) { return bn_isfinite(v) && v > BN_R(0.0); }
+
+bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
+{
+  int i, j;
+  if (!f || !cfg) return BN_E_ARG;
+  for (i = 0; i < 3; ++i) {
+    if (!bn_pos(cfg->vrw_mps_rts[i]) || !bn_pos(cfg->arw_rad_rts[i]) ||
+        !bn_pos(cfg->ba_sigma_mps2[i]) || !bn_pos(cfg->ba_tau_s[i]) ||
+        !bn_pos(cfg->bg_sigma_rps[i]) || !bn_pos(cfg->bg_tau_s[i]) ||
+        !bn_pos(cfg->p0_pos_m[i]) || !bn_pos(cfg->p0_vel_mps[i]) || !bn_pos(cfg->p0_att_rad[i]))
+      return BN_E_ARG;
+    if (cfg->scale_states && (!bn_pos(cfg->sa_sigma[i]) || !bn_pos(cfg->sg_sigma[i])))
+      return BN_E_ARG;
+  }
+  if (!bn_pos(cfg->p0_ba_scale) || !bn_pos(cfg->p0_bg_scale) || !bn_pos(cfg->gate))
+    return BN_E_ARG;
+  f->cfg = *cfg;
+  f->n = cfg->scale_states ? (uint8_t)21 : (uint8_t)15;
+  for (i = 0; i < BN_EKF_NMAX; ++i) {
+    f->x[i] = BN_R(0.0);
+    for (j = 0; j < BN_EKF_NMAX; ++j) f->P[i][j] = BN_R(0.0);
+    if (!(cfg->floor_var[i] >= BN_R(0.0))) return BN_E_ARG;
+  }
+  for (i = 0; i < 3; ++i) {
+    f->P[BN_EKF_POS + i][BN_EKF_POS + i] = BN_SQ(cfg->p0_pos_m[i]);
+    f->P[BN_EKF_VEL + i][BN_EKF_VEL + i] = BN_SQ(cfg->p0_vel_mps[i]);
+    f->P[BN_EKF_ATT + i][BN_EKF_ATT + i] = BN_SQ(cfg->p0_att_rad[i]);
+    f->P[BN_EKF_BA + i][BN_EKF_BA + i] = BN_SQ(cfg->p0_ba_scale * cfg->ba_sigma_mps2[i]);
+    f->P[BN_EKF_BG + i][BN_EKF_BG + i] = BN_SQ(cfg->p0_bg_scale * cfg->bg_sigma_rps[i]);
+    if (cfg->scale_states) {
+      f->P[BN_EKF_SA + i][BN_EKF_SA + i] = BN_SQ(cfg->sa_sigma[i]);
+      f->P[BN_EKF_SG + i][BN_EKF_SG + i] = BN_SQ(cfg->sg_sigma[i]);
+    }
+    f->b_a_mps2[i] = f->b_g_rps[i] = BN_R(0.0);
+    f->s_a[i] = f->s_g[i] = BN_R(0.0);
+  }
+  {
+    bn_ekf_accum z = {0};
+    f->acc = z;
+  }
+  f->n_predict = f->n_update = f->n_reject = 0;
+  return BN_OK;
+}
+
+void bn_ekf_compensate(const bn_ekf *f, const bn_sample *in, bn_sample *out)
+{
+  int i;
+  bn_real dt = in->dt_s;
+  out->dt_s = dt;
+  for (i = 0; i < 3; ++i) {
+    out->dtheta_b[i] = (in->dtheta_b[i] - f->b_g_rps[i] * dt) / (BN_R(1.0) + f->s_g[i]);
+    out->dv_b[i] = (in->dv_b[i] - f->b_a_mps2[i] * dt) / (BN_R(1.0) + f->s_a[i]);
+  }
+}
+
+static void bn_att_dcm(const bn_nav_state *x, bn_real C[3][3])
+{
+  bn_real q[4];
+  bn_nav_state_attitude(x, q);
+  bn_q_to_dcm(q, C);
+}
+
+void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E, const bn_sample *s)
+{
+  bn_ekf_accum *a = &f->acc;
+  bn_real C[3][3], t[3];
+  bn_earth_local el;
+  int i, j;
+  bn_att_dcm(x, C);
+  bn_earth_local_eval(E, x->lat_rad, x->h_m, x->v_l, &el);
+  bn_m3_mulv((const bn_real(*)[3])C, s->dv_b, t);
+  bn_v3_add(a->f_l_dt, t, a->f_l_dt);
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      a->C_dt[i][j] += C[i][j] * s->dt_s;
+      a->Cf_dt[i][j] += C[i][j] * s->dv_b[j];
+      a->Cw_dt[i][j] += C[i][j] * s->dtheta_b[j];
+    }
+  for (i = 0; i < 3; ++i) {
+    a->w_il_dt[i] += (el.w_ie_l[i] + el.w_el_l[i]) * s->dt_s;
+    a->w_c_dt[i] += (BN_R(2.0) * el.w_ie_l[i] + el.w_el_l[i]) * s->dt_s;
+  }
+  a->T_s += s->dt_s;
+}
+
+/* out = A B for the leading n x n blocks (out must not alias A or B) */
+static void bn_mat_mul(int n, bn_real A[BN_EKF_NMAX][BN_EKF_NMAX],
+                       bn_real B[BN_EKF_NMAX][BN_EKF_NMAX], bn_real out[BN_EKF_NMAX][BN_EKF_NMAX])
+{
+  int i, j, k;
+  for (i = 0; i < n; ++i) {
+    for (j = 0; j < n; ++j) out[i][j] = BN_R(0.0);
+    for (k = 0; k < n; ++k) {
+      bn_real a = A[i][k];
+      if (a == BN_R(0.0)) continue; /* Phi and F are sparse */
+      for (j = 0; j < n; ++j) out[i][j] += a * B[k][j];
+    }
+  }
+}
+
+/* out = A B^T (out must not alias A or B) */
+static void bn_mat_mul_bt(int n, bn_real A[BN_EKF_NMAX][BN_EKF_NMAX],
+                          bn_real B[BN_EKF_NMAX][BN_EKF_NMAX],
+                          bn_real out[BN_EKF_NMAX][BN_EKF_NMAX])
+{
+  int i, j, k;
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) {
+      bn_real s = BN_R(0.0);
+      for (k = 0; k < n; ++k) s += A[i][k] * B[j][k];
+      out[i][j] = s;
+    }
+}
+
+static void bn_sym_floor(bn_ekf *f)
+{
+  int i, j, n = f->n;
+  for (i = 0; i < n; ++i) {
+    for (j = i + 1; j < n; ++j) {
+      bn_real m = BN_R(0.5) * (f->P[i][j] + f->P[j][i]);
+      f->P[i][j] = f->P[j][i] = m;
+    }
+    if (f->P[i][i] < f->cfg.floor_var[i]) f->P[i][i] = f->cfg.floor_var[i];
+  }
+}
+
+static void bn_set_skew(bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int r, int c, const bn_real v[3],
+                        bn_real s)
+{
+  M[r + 0][c + 1] += -s * v[2];
+  M[r + 0][c + 2] += s * v[1];
+  M[r + 1][c + 0] += s * v[2];
+  M[r + 1][c + 2] += -s * v[0];
+  M[r + 2][c + 0] += -s * v[1];
+  M[r + 2][c + 1] += s * v[0];
+}
+
+bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
+{
+  const bn_ekf_accum *a = &f->acc;
+  const bn_ekf_cfg *c = &f->cfg;
+  int n = f->n, i, j, k;
+  bn_real T = a->T_s, Cm[3][3], Qv[3][3], Qa[3][3];
+  bn_earth_local el;
+  if (!(T > BN_R(0.0))) return BN_FLAGGED;
+  bn_earth_local_eval(E, x->lat_rad, x->h_m, x->v_l, &el);
+
+  /* F T from the interval sums */
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->F[i][j] = BN_R(0.0);
+  for (i = 0; i < 3; ++i) {
+    f->F[BN_EKF_POS + i][BN_EKF_VEL + i] = T;
+    f->F[BN_EKF_BA + i][BN_EKF_BA + i] = -T / c->ba_tau_s[i];
+    f->F[BN_EKF_BG + i][BN_EKF_BG + i] = -T / c->bg_tau_s[i];
+    for (j = 0; j < 3; ++j) {
+      f->F[BN_EKF_VEL + i][BN_EKF_BA + j] = -a->C_dt[i][j];
+      f->F[BN_EKF_ATT + i][BN_EKF_BG + j] = a->C_dt[i][j];
+      if (n > 15) {
+        f->F[BN_EKF_VEL + i][BN_EKF_SA + j] = -a->Cf_dt[i][j];
+        f->F[BN_EKF_ATT + i][BN_EKF_SG + j] = a->Cw_dt[i][j];
+      }
+    }
+  }
+  bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, a->f_l_dt, BN_R(1.0));   /* [f_l x] phi */
+  bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_VEL, a->w_c_dt, -BN_R(1.0));  /* -[(2we+wel) x] dv */
+  bn_set_skew(f->F, BN_EKF_ATT, BN_EKF_ATT, a->w_il_dt, -BN_R(1.0)); /* -[w_il x] phi */
+  /* vertical gravity gradient: g decreases 2 g / R per metre of height */
+  f->F[BN_EKF_VEL + 2][BN_EKF_POS + 2] =
+      BN_R(2.0) * el.g_mps2 / (bn_sqrt(el.M_m * el.N_m) + x->h_m) * T;
+  f->F[BN_EKF_ATT + 0][BN_EKF_VEL + 1] = -T / (el.M_m + x->h_m);
+  f->F[BN_EKF_ATT + 1][BN_EKF_VEL + 0] = T / (el.N_m + x->h_m);
+  f->F[BN_EKF_ATT + 2][BN_EKF_VEL + 0] = T * (el.sin_lat / el.cos_lat) / (el.N_m + x->h_m);
+
+  /* Phi = I + F T + (F T)^2 / 2 */
+  bn_mat_mul(n, f->F, f->F, f->Phi);
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j)
+      f->Phi[i][j] = BN_R(0.5) * f->Phi[i][j] + f->F[i][j] + ((i == j) ? BN_R(1.0) : BN_R(0.0));
+
+  /* Qd = G Qc G^T T, rotated white noise with the interval's mean C */
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) Cm[i][j] = a->C_dt[i][j] / T;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      bn_real sv = BN_R(0.0), sa = BN_R(0.0);
+      for (k = 0; k < 3; ++k) {
+        sv += Cm[i][k] * BN_SQ(c->vrw_mps_rts[k]) * Cm[j][k];
+        sa += Cm[i][k] * BN_SQ(c->arw_rad_rts[k]) * Cm[j][k];
+      }
+      Qv[i][j] = sv * T;
+      Qa[i][j] = sa * T;
+    }
+  /* W = P + Qd/2 */
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->W[i][j] = f->P[i][j];
+  for (i = 0; i < 3; ++i) {
+    for (j = 0; j < 3; ++j) {
+      f->W[BN_EKF_VEL + i][BN_EKF_VEL + j] += BN_R(0.5) * Qv[i][j];
+      f->W[BN_EKF_ATT + i][BN_EKF_ATT + j] += BN_R(0.5) * Qa[i][j];
+    }
+    f->W[BN_EKF_BA + i][BN_EKF_BA + i] +=
+        BN_R(0.5) * BN_R(2.0) * BN_SQ(c->ba_sigma_mps2[i]) / c->ba_tau_s[i] * T;
+    f->W[BN_EKF_BG + i][BN_EKF_BG + i] +=
+        BN_R(0.5) * BN_R(2.0) * BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] * T;
+  }
+  /* P = Phi W Phi^T + Qd/2 (F is free now: reuse it as workspace) */
+  bn_mat_mul(n, f->Phi, f->W, f->F);
+  bn_mat_mul_bt(n, f->F, f->Phi, f->P);
+  for (i = 0; i < 3; ++i) {
+    for (j = 0; j < 3; ++j) {
+      f->P[BN_EKF_VEL + i][BN_EKF_VEL + j] += BN_R(0.5) * Qv[i][j];
+      f->P[BN_EKF_ATT + i][BN_EKF_ATT + j] += BN_R(0.5) * Qa[i][j];
+    }
+    f->P[BN_EKF_BA + i][BN_EKF_BA + i] += BN_SQ(c->ba_sigma_mps2[i]) / c->ba_tau_s[i] * T;
+    f->P[BN_EKF_BG + i][BN_EKF_BG + i] += BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] * T;
+  }
+  /* the error state propagates too (it is zero after each feedback) */
+  {
+    bn_real xn[BN_EKF_NMAX];
+    int nz = 0;
+    for (i = 0; i < n; ++i) nz |= (f->x[i] != BN_R(0.0));
+    if (nz) {
+      for (i = 0; i < n; ++i) {
+        bn_real s = BN_R(0.0);
+        for (j = 0; j < n; ++j) s += f->Phi[i][j] * f->x[j];
+        xn[i] = s;
+      }
+      for (i = 0; i < n; ++i) f->x[i] = xn[i];
+    }
+  }
+  bn_sym_floor(f);
+  {
+    bn_ekf_accum z = {0};
+    f->acc = z;
+  }
+  f->n_predict++;
+  for (i = 0; i < n; ++i)
+    if (!bn_isfinite(f->P[i][i])) return BN_E_STATE;
+  return BN_OK;
+}
+
+bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_real R,
+                        bn_real gate, bn_ekf_innov *info)
+{
+  int n = f->n, i, j;
+  bn_real u[BN_EKF_NMAX], K[BN_EKF_NMAX], ah[BN_EKF_NMAX];
+  bn_real S, nu, hx = BN_R(0.0), ratio;
+  bn_ekf_innov dummy;
+  if (!info) info = &dummy;
+  info->innov = info->innov_var = info->test_ratio = BN_R(0.0);
+  if (!bn_isfinite(z) || !bn_isfinite(R)) return info->status = BN_E_NANINF;
+  if (!(R > BN_R(0.0))) return info->status = BN_E_ARG;
+  if (!(gate > BN_R(0.0))) gate = f->cfg.gate;
+  for (i = 0; i < n; ++i) {
+    bn_real s = BN_R(0.0);
+    for (j = 0; j < n; ++j) s += f->P[i][j] * h[j];
+    u[i] = s;
+    hx += h[i] * f->x[i];
+  }
+  S = R;
+  for (i = 0; i < n; ++i) S += h[i] * u[i];
+  nu = z - hx;
+  info->innov = nu;
+  info->innov_var = S;
+  if (!(S > BN_R(0.0)) || !bn_isfinite(S)) return info->status = BN_E_SINGULAR;
+  ratio = nu * nu / (S * gate);
+  info->test_ratio = ratio;
+  if (!(ratio <= BN_R(1.0))) {
+    f->n_reject++;
+    return info->status = BN_REJECTED;
+  }
+  for (i = 0; i < n; ++i) {
+    K[i] = u[i] / S;
+    f->x[i] += K[i] * nu;
+  }
+  /* Joseph form in O(n^2): A = (I - K h) P = P - K u^T; a = A h;
+   * P = A (I - K h)^T + R K K^T = A - a K^T + R K K^T */
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->P[i][j] -= K[i] * u[j];
+  for (i = 0; i < n; ++i) {
+    bn_real s = BN_R(0.0);
+    for (j = 0; j < n; ++j) s += f->P[i][j] * h[j];
+    ah[i] = s;
+  }
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->P[i][j] += -ah[i] * K[j] + R * K[i] * K[j];
+  bn_sym_floor(f);
+  f->n_update++;
+  return info->status = BN_OK;
+}
+
+static bn_status bn_worse(bn_status a, bn_status b)
+{
+  if (a < 0 || b < 0) return (a < b) ? a : b;
+  return (a > b) ? a : b;
+}
+
+static void bn_h_zero(bn_real h[BN_EKF_NMAX])
+{
+  int i;
+  for (i = 0; i < BN_EKF_NMAX; ++i) h[i] = BN_R(0.0);
+}
+
+bn_status bn_ekf_update_zupt(bn_ekf *f, const bn_nav_state *x, bn_real sigma_mps,
+                             bn_ekf_innov info[3])
+{
+  bn_real h[BN_EKF_NMAX];
+  bn_status st = BN_OK;
+  int i;
+  for (i = 0; i < 3; ++i) {
+    bn_h_zero(h);
+    h[BN_EKF_VEL + i] = BN_R(1.0);
+    st = bn_worse(st, bn_ekf_update(f, h, x->v_l[i], sigma_mps * sigma_mps, BN_R(0.0),
+                                    info ? &info[i] : NULL));
+  }
+  return st;
+}
+
+bn_status bn_ekf_update_zaru(bn_ekf *f, const bn_nav_state *x, const bn_earth *E,
+                             const bn_real w_mean_b[3], bn_real sigma_rps, bn_ekf_innov info[3])
+{
+  bn_real C[3][3], w_ie[3], pred[3], Sw[3][3], h[BN_EKF_NMAX];
+  bn_status st = BN_OK;
+  int i, j, k;
+  bn_att_dcm(x, C);
+  bn_earth_rate_l(E, x->lat_rad, w_ie);
+  bn_m3_tmulv((const bn_real(*)[3])C, w_ie, pred);
+  bn_m3_skew(w_ie, Sw);
+  for (i = 0; i < 3; ++i) {
+    bn_h_zero(h);
+    h[BN_EKF_BG + i] = -BN_R(1.0);
+    if (f->n > 15) h[BN_EKF_SG + i] = -w_mean_b[i];
+    for (j = 0; j < 3; ++j) {
+      bn_real s = BN_R(0.0);
+      for (k = 0; k < 3; ++k) s += C[k][i] * Sw[k][j]; /* (C^T [w_ie x])_ij */
+      h[BN_EKF_ATT + j] = s;
+    }
+    st = bn_worse(st, bn_ekf_update(f, h, w_mean_b[i] - pred[i], sigma_rps * sigma_rps,
+                                    BN_R(0.0), info ? &info[i] : NULL));
+  }
+  return st;
+}
+
+bn_status bn_ekf_update_height(bn_ekf *f, const bn_nav_state *x, double h_meas_m,
+                               bn_real sigma_m, bn_ekf_innov *info)
+{
+  bn_real h[BN_EKF_NMAX];
+  bn_h_zero(h);
+  h[BN_EKF_POS + 2] = BN_R(1.0);
+  return bn_ekf_update(f, h, (bn_real)(bn_nav_state_h(x) - h_meas_m), sigma_m * sigma_m,
+                       BN_R(0.0), info);
+}
+
+bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
+                                      const bn_real v_b_meas_mps[3], const bn_real sigma_mps[3],
+                                      unsigned mask, bn_ekf_innov info[3])
+{
+  bn_real C[3][3], vb[3], Sv[3][3], h[BN_EKF_NMAX];
+  bn_status st = BN_OK;
+  int i, j, k;
+  bn_att_dcm(x, C);
+  bn_m3_tmulv((const bn_real(*)[3])C, x->v_l, vb);
+  bn_m3_skew(x->v_l, Sv);
+  for (i = 0; i < 3; ++i) {
+    if (!(mask & (1u << i))) continue;
+    bn_h_zero(h);
+    for (j = 0; j < 3; ++j) {
+      bn_real s = BN_R(0.0);
+      h[BN_EKF_VEL + j] = C[j][i];
+      for (k = 0; k < 3; ++k) s += C[k][i] * Sv[k][j];
+      h[BN_EKF_ATT + j] = -s;
+    }
+    st = bn_worse(st, bn_ekf_update(f, h, vb[i] - v_b_meas_mps[i], sigma_mps[i] * sigma_mps[i],
+                                    BN_R(0.0), info ? &info[i] : NULL));
+  }
+  return st;
+}
+
+bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3], const bn_real sigma_m[3],
+                                 unsigned mask, bn_ekf_innov info[3])
+{
+  bn_real h[BN_EKF_NMAX];
+  bn_status st = BN_OK;
+  int i;
+  for (i = 0; i < 3; ++i) {
+    if (!(mask & (1u << i))) continue;
+    bn_h_zero(h);
+    h[BN_EKF_POS + i] = BN_R(1.0);
+    st = bn_worse(st, bn_ekf_update(f, h, dpos_enu_m[i], sigma_m[i] * sigma_m[i], BN_R(0.0),
+                                    info ? &info[i] : NULL));
+  }
+  return st;
+}
+
+void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
+{
+  bn_real M, N, dq[4], rv[3];
+  int i;
+  bn_earth_radii(E, x->lat_rad, &M, &N);
+  bn_nav_state_add_position(x, -f->x[BN_EKF_POS + 1] / (M + x->h_m),
+                            -f->x[BN_EKF_POS + 0] / ((N + x->h_m) * bn_cos(x->lat_rad)),
+                            -f->x[BN_EKF_POS + 2]);
+  for (i = 0; i < 3; ++i) x->v_l[i] -= f->x[BN_EKF_VEL + i];
+  bn_nav_state_fold(x);
+  for (i = 0; i < 3; ++i) rv[i] = f->x[BN_EKF_ATT + i];
+  bn_q_from_rotvec(rv, dq);
+  bn_q_mul(dq, x->q_b2l, x->q_b2l); /* C = exp([phi x]) C_est */
+  (void)bn_q_normalize(x->q_b2l);
+  for (i = 0; i < 3; ++i) {
+    f->b_a_mps2[i] -= f->x[BN_EKF_BA + i];
+    f->b_g_rps[i] -= f->x[BN_EKF_BG + i];
+    if (f->n > 15) {
+      f->s_a[i] -= f->x[BN_EKF_SA + i];
+      f->s_g[i] -= f->x[BN_EKF_SG + i];
+    }
+  }
+  for (i = 0; i < BN_EKF_NMAX; ++i) f->x[i] = BN_R(0.0);
+}
+
+unsigned bn_ekf_health(const bn_ekf *f, const bn_nav_state *x)
+{
+  unsigned flags = 0;
+  int i, j, n = f->n;
+  bn_real qn;
+  for (i = 0; i < n; ++i) {
+    if (!bn_isfinite(f->x[i])) flags |= BN_EKF_HEALTH_NANINF;
+    for (j = 0; j < n; ++j)
+      if (!bn_isfinite(f->P[i][j])) flags |= BN_EKF_HEALTH_NANINF;
+    if (!(f->P[i][i] > BN_R(0.0))) flags |= BN_EKF_HEALTH_NOT_PD;
+  }
+  if (!(flags & BN_EKF_HEALTH_NANINF))
+    for (i = 0; i < n; ++i)
+      for (j = i + 1; j < n; ++j)
+        if (f->P[i][j] * f->P[i][j] > f->P[i][i] * f->P[j][j] * (BN_R(1.0) + BN_R(1e-3)))
+          flags |= BN_EKF_HEALTH_NOT_PD;
+  if (x) {
+    qn = x->q_b2l[0] * x->q_b2l[0] + x->q_b2l[1] * x->q_b2l[1] + x->q_b2l[2] * x->q_b2l[2] +
+         x->q_b2l[3] * x->q_b2l[3];
+    if (!(bn_fabs(qn - BN_R(1.0)) < BN_R(1e-4))) flags |= BN_EKF_HEALTH_QUAT;
+  }
+  return flags;
+}
+
+bn_real bn_ekf_sigma(const bn_ekf *f, int i)
+{
+  if (i < 0 || i >= f->n) return BN_R(0.0);
+  return bn_sqrt(f->P[i][i] > BN_R(0.0) ? f->P[i][i] : BN_R(0.0));
+}

@@ -1,0 +1,226 @@
+/*
+ * test_ekf: the error-state filter against closed forms and known truth.
+ *  1. A ZUPT on an uncorrelated velocity state shrinks its variance to the
+ *     scalar Kalman value P R / (P + R) and moves the state by K nu.
+ *  2. The gate rejects an injected outlier, reports its test ratio, and
+ *     leaves state and covariance untouched.
+ *  3. Prediction from rest grows the velocity variance as the theory of a
+ *     tilt error says: sigma_v(T) ~ g sigma_tilt T for short T.
+ *  4. A stationary hour with known sensor biases, ZUPT + ZARU + height at
+ *     1 Hz: the filter recovers what theory says is observable at rest in
+ *     one orientation -- the vertical accelerometer bias, the north and up
+ *     (local-frame) gyro biases, the tilt -- and the east gyro bias only in
+ *     combination with azimuth: phi_U -> -db_gE/(We cos lat) (the
+ *     gyrocompassing limit).  Horizontal accelerometer biases are not
+ *     separable from tilt; the test checks the tilt absorbs them exactly
+ *     (phi = -b x up / g) instead.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "borenav/bn_ekf.h"
+#include "borenav/bn_math.h"
+#include "check.h"
+
+#define PI 3.14159265358979323846
+static const double lat0 = 51.0794278 * PI / 180.0, lon0 = -114.132858 * PI / 180.0, h0 = 1106.6;
+
+static void test_zupt_closed_form(void)
+{
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {BN_R(0.05), BN_R(-0.02), BN_R(0.01)};
+  bn_ekf_innov inf[3];
+  double P0, R, want;
+  bn_status st;
+  c.p0_vel_mps[0] = c.p0_vel_mps[1] = c.p0_vel_mps[2] = BN_R(0.1);
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, 0, 0, 0);
+  P0 = (double)f.P[BN_EKF_VEL][BN_EKF_VEL];
+  R = 0.01 * 0.01;
+  st = bn_ekf_update_zupt(&f, &x, BN_R(0.01), inf);
+  check_true("zupt: status OK", st == BN_OK);
+  want = P0 * R / (P0 + R);
+  check_near("zupt: vE variance = P R/(P+R)", (double)f.P[BN_EKF_VEL][BN_EKF_VEL], want, 0.0,
+             BN_REAL_IS_FLOAT ? 1e-5 : 1e-12);
+  check_near("zupt: dvE = K nu", (double)f.x[BN_EKF_VEL], P0 / (P0 + R) * 0.05, 0.0,
+             BN_REAL_IS_FLOAT ? 1e-5 : 1e-12);
+  check_near("zupt: innovation var = P + R", (double)inf[0].innov_var, P0 + R, 0.0,
+             BN_REAL_IS_FLOAT ? 1e-6 : 1e-12);
+  check_true("zupt: vE variance shrank", f.P[BN_EKF_VEL][BN_EKF_VEL] < (bn_real)P0);
+  bn_ekf_feedback(&f, &x, bn_earth_wgs84());
+  check_near("zupt: velocity corrected toward 0", (double)x.v_l[0], 0.05 * R / (P0 + R), 1e-7,
+             1e-6);
+}
+
+static void test_gate(void)
+{
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {BN_R(5.0), 0, 0}, P00;
+  bn_ekf_innov inf[3];
+  bn_status st;
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, 0, 0, 0);
+  P00 = f.P[BN_EKF_VEL][BN_EKF_VEL];
+  /* 5 m/s against sigma_v 0.01 and R 1e-6: nu^2/S = 25/1.01e-4 ~ 2.5e5 */
+  st = bn_ekf_update_zupt(&f, &x, BN_R(0.001), inf);
+  check_true("gate: outlier rejected (BN_REJECTED)", st == BN_REJECTED && inf[0].status == BN_REJECTED);
+  check_near("gate: test ratio reported", (double)inf[0].test_ratio,
+             25.0 / ((double)P00 + 1e-6) / 16.0, 0.0, 1e-5);
+  check_true("gate: state untouched", f.x[BN_EKF_VEL] == BN_R(0.0));
+  check_true("gate: covariance untouched", f.P[BN_EKF_VEL][BN_EKF_VEL] == P00);
+  check_true("gate: the other axes pass", inf[1].status == BN_OK && inf[2].status == BN_OK);
+  check_true("gate: rejection counted", f.n_reject == 1);
+}
+
+/* stationary readings with biases: f_b = C^T [0,0,g] + b_a, w = C^T w_ie + b_g */
+static void reading(const bn_real C[3][3], double g, double dt, const double ba[3],
+                    const double bg[3], bn_sample *s)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  double w_ie[3] = {0.0, E->we_rps * cos(lat0), E->we_rps * sin(lat0)};
+  int i;
+  s->dt_s = (bn_real)dt;
+  for (i = 0; i < 3; ++i) {
+    s->dtheta_b[i] = (bn_real)(((double)C[1][i] * w_ie[1] + (double)C[2][i] * w_ie[2] + bg[i]) * dt);
+    s->dv_b[i] = (bn_real)(((double)C[2][i] * g + ba[i]) * dt);
+  }
+}
+
+static void test_predict_growth(void)
+{
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {0, 0, 0}, C[3][3];
+  const bn_earth *E = bn_earth_wgs84();
+  double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0};
+  bn_sample s;
+  int k;
+  c.p0_vel_mps[0] = c.p0_vel_mps[1] = c.p0_vel_mps[2] = BN_R(1e-4);
+  c.p0_att_rad[0] = c.p0_att_rad[1] = BN_R(1e-3);
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, 0, 0, 0);
+  bn_euler_to_dcm(0, 0, 0, C);
+  reading((const bn_real(*)[3])C, g, 0.01, z3, z3, &s);
+  for (k = 0; k < 1000; ++k) { /* 10 s at 100 Hz, predictions every 0.1 s */
+    bn_ekf_accumulate(&f, &x, E, &s);
+    if (k % 10 == 9) bn_ekf_predict(&f, &x, E);
+  }
+  /* tilt 1e-3 rad x g x 10 s = 0.098 m/s; plus VRW (1.2e-3 sqrt(10) = 3.7e-3)
+   * and the initial 1e-4, in quadrature; the accel bias (2.9e-3 m/s^2 x 10 s
+   * = 0.029) too: sqrt(0.0981^2 + 0.029^2 + 0.0037^2) = 0.1024 */
+  check_near("predict: vN sigma after 10 s from a 1 mrad tilt (m/s)",
+             (double)bn_ekf_sigma(&f, BN_EKF_VEL + 1), 0.1024, 0.0, 0.02);
+  check_true("predict: P finite and positive definite", bn_ekf_health(&f, &x) == 0);
+}
+
+static void test_stationary_biases(void)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double rate = 100.0, dt = 1.0 / rate, T = 3600.0;
+  const double pitch = 3.0 * PI / 180, roll = -2.0 * PI / 180, azi = 97.675 * PI / 180;
+  /* LN-200-like biases in body axes */
+  const double ba[3] = {2.0e-3, -1.5e-3, 2.5e-3};                     /* m/s^2 */
+  const double bg[3] = {4.8e-6, -3.0e-6, 2.4e-6};                     /* rad/s ~ 1, 0.6, 0.5 deg/h */
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_mech m;
+  bn_mech_cfg mc = bn_mech_cfg_default();
+  bn_nav_state x0;
+  bn_real v0[3] = {0, 0, 0}, Ct[3][3];
+  bn_sample raw, s;
+  double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0);
+  double wsum[3] = {0, 0, 0}, wT = 0.0;
+  long k, n = (long)(T * rate);
+  int i;
+  bn_euler_to_dcm((bn_real)pitch, (bn_real)roll, (bn_real)azi, Ct);
+  reading((const bn_real(*)[3])Ct, g, dt, ba, bg, &raw);
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
+                   (bn_real)roll, (bn_real)azi);
+  bn_mech_init(&m, &mc, &x0);
+  for (k = 1; k <= n; ++k) {
+    bn_ekf_compensate(&f, &raw, &s);
+    bn_ekf_accumulate(&f, &m.x, E, &s);
+    bn_mech_step(&m, &s);
+    for (i = 0; i < 3; ++i) wsum[i] += (double)s.dtheta_b[i];
+    wT += dt;
+    if (k % 10 == 0) bn_ekf_predict(&f, &m.x, E);
+    if (k % 100 == 0) {
+      bn_real wm[3];
+      for (i = 0; i < 3; ++i) wm[i] = (bn_real)(wsum[i] / wT);
+      bn_ekf_update_zupt(&f, &m.x, BN_R(0.001), NULL);
+      /* ZARU sigma: ARW over the 1 s window */
+      bn_ekf_update_zaru(&f, &m.x, E, wm, c.arw_rad_rts[0] / (bn_real)sqrt(wT), NULL);
+      bn_ekf_update_height(&f, &m.x, h0, BN_R(0.01), NULL);
+      bn_ekf_feedback(&f, &m.x, E);
+      wsum[0] = wsum[1] = wsum[2] = wT = 0.0;
+    }
+  }
+  {
+    /* truth, in the local frame: b_l = C b_b */
+    double bg_l[3], ba_l[3], est_bg_l[3], est_ba_l[3], phi[3];
+    bn_real q[4], qt[4], qtc[4], dq[4], rv[3], Cc[3][3];
+    double We = E->we_rps, cl = cos(lat0);
+    for (i = 0; i < 3; ++i) {
+      bg_l[i] = (double)Ct[i][0] * bg[0] + (double)Ct[i][1] * bg[1] + (double)Ct[i][2] * bg[2];
+      ba_l[i] = (double)Ct[i][0] * ba[0] + (double)Ct[i][1] * ba[1] + (double)Ct[i][2] * ba[2];
+      est_bg_l[i] = (double)Ct[i][0] * (double)f.b_g_rps[0] + (double)Ct[i][1] * (double)f.b_g_rps[1] +
+                    (double)Ct[i][2] * (double)f.b_g_rps[2];
+      est_ba_l[i] = (double)Ct[i][0] * (double)f.b_a_mps2[0] + (double)Ct[i][1] * (double)f.b_a_mps2[1] +
+                    (double)Ct[i][2] * (double)f.b_a_mps2[2];
+    }
+    /* attitude error phi (est vs truth): C_est = (I - [phi x]) C_true ->
+     * exp(-phi) = C_est C_true^T */
+    bn_nav_state_attitude(&m.x, q);
+    bn_dcm_to_q((const bn_real(*)[3])Ct, qt);
+    bn_q_conj(qt, qtc);
+    bn_q_mul(q, qtc, dq);
+    bn_q_to_rotvec(dq, rv);
+    for (i = 0; i < 3; ++i) phi[i] = -(double)rv[i];
+    (void)Cc;
+    printf("gyro bias l-frame: true % .3e % .3e % .3e, est % .3e % .3e % .3e rad/s\n", bg_l[0],
+           bg_l[1], bg_l[2], est_bg_l[0], est_bg_l[1], est_bg_l[2]);
+    printf("accel bias l-frame: true % .3e % .3e % .3e, est % .3e % .3e % .3e m/s^2\n", ba_l[0],
+           ba_l[1], ba_l[2], est_ba_l[0], est_ba_l[1], est_ba_l[2]);
+    printf("attitude error phi (E, N, U): % .3e % .3e % .3e rad\n", phi[0], phi[1], phi[2]);
+    /* Observable at rest (error-free data, so the filter should be close
+     * after an hour; bounds: a few percent of the bias, or the filter's own
+     * 3 sigma where larger):
+     *  - north and up gyro bias (l frame): ZARU rows N, U;
+     *  - vertical accel bias: ZUPT on vU with height fixed. */
+    check_near("stationary: gyro bias north (l) rad/s", est_bg_l[1], bg_l[1], 2e-8, 0.0);
+    check_near("stationary: gyro bias up (l) rad/s", est_bg_l[2], bg_l[2], 2e-8, 0.0);
+    check_near("stationary: accel bias up (l) m/s^2", est_ba_l[2], ba_l[2], 2e-5, 0.0);
+    /* The east gyro bias and the azimuth are one combination: the ZARU
+     * east row in l is -db_gE + (w_ie x phi)_E = -db_gE + We cos(lat) phi_U
+     * - We sin(lat) phi_N, driven to zero; so the azimuth error is
+     * phi_U = (db_gE + We sin(lat) phi_N) / (We cos(lat)), the
+     * gyrocompassing limit. */
+    check_near("stationary: We cos(lat) phi_U - We sin(lat) phi_N = east gyro bias error",
+               We * (cl * phi[2] - sin(lat0) * phi[1]), est_bg_l[0] - bg_l[0], 2e-9, 0.0);
+    /* horizontal accel bias is absorbed as tilt: the level solution sees
+     * f + b, so the tilt error cancels b: g phi_N = -(est-true) ba_E ...
+     * velocity stays zero when [f x] phi - C db_a = 0: g (-phi_N, phi_E)
+     * = (db_E, db_N) with f = g e_U */
+    check_near("stationary: tilt absorbs east accel bias: -g phi_N = dba_E (m/s^2)",
+               -g * phi[1], est_ba_l[0] - ba_l[0], 2e-6, 0.0);
+    check_near("stationary: tilt absorbs north accel bias: g phi_E = dba_N (m/s^2)",
+               g * phi[0], est_ba_l[1] - ba_l[1], 2e-6, 0.0);
+    check_true("stationary: P healthy", bn_ekf_health(&f, &m.x) == 0);
+  }
+}
+
+int main(void)
+{
+  test_zupt_closed_form();
+  test_gate();
+  test_predict_growth();
+  test_stationary_biases();
+  return check_failures();
+}
