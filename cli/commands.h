@@ -11,6 +11,7 @@ enum exit_code { EXIT_OK = 0, EXIT_DATA = 1, EXIT_USAGE = 2, EXIT_IO = 3, EXIT_N
 
 // one declaration per subcommand (main.cpp's table lists them)
 int cmd_survey(int argc, char **argv);  // cli/survey.cpp
+int cmd_allan(int argc, char **argv);   // cli/allan.cpp
 
 }  // namespace bn
 #endif

@@ -35,55 +35,55 @@ struct key_def {
   double scale;  // file value * scale = stored value
   double lo;     // stored value must be >= lo (or > lo when lo_open)
   bool lo_open;
-  double hi;     // and < hi (when hi > lo)
+  double hi;     // and < hi (HUGE_VAL: no upper bound)
 };
 
 std::vector<key_def> keys_of(imu_spec &s)
 {
   std::vector<key_def> k;
   const double inf = HUGE_VAL;
-  auto triad = [&](const std::string &p, imu_triad_spec &t, const char *bias_unit,
+  auto triad = [&, inf](const std::string &p, imu_triad_spec &t, const char *bias_unit,
                    const char *rw_key, const char *lsb_key, const char *range_key) {
     const std::string bu = bias_unit;
-    k.push_back({p + ".bias", 's', &t.bias_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + ".bias_" + bu, 'v', nullptr, t.bias_sigma, 3, 1, 0, false, 0});
-    k.push_back({p + ".instability", 's', &t.instability_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + ".instability_" + bu, 'v', nullptr, t.instability_sigma, 3, 1, 0, false, 0});
-    k.push_back({p + ".instability_tau_s", 'v', nullptr, t.instability_tau_s, 3, 1, 0, true, 0});
-    k.push_back({p + ".white", 's', &t.white_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + "." + rw_key, 'v', nullptr, t.random_walk, 3, 1, 0, false, 0});
-    k.push_back({p + ".scale", 's', &t.scale_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + ".scale_ppm", 'v', nullptr, t.scale_sigma_ppm, 3, 1, 0, false, 0});
-    k.push_back({p + ".misalign", 's', &t.misalign_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + ".misalign_urad", 'v', nullptr, t.misalign_sigma_urad, 3, 1, 0, false, 0});
+    k.push_back({p + ".bias", 's', &t.bias_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + ".bias_" + bu, 'v', nullptr, t.bias_sigma, 3, 1, 0, false, inf});
+    k.push_back({p + ".instability", 's', &t.instability_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + ".instability_" + bu, 'v', nullptr, t.instability_sigma, 3, 1, 0, false, inf});
+    k.push_back({p + ".instability_tau_s", 'v', nullptr, t.instability_tau_s, 3, 1, 0, true, inf});
+    k.push_back({p + ".white", 's', &t.white_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + "." + rw_key, 'v', nullptr, t.random_walk, 3, 1, 0, false, inf});
+    k.push_back({p + ".scale", 's', &t.scale_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + ".scale_ppm", 'v', nullptr, t.scale_sigma_ppm, 3, 1, 0, false, inf});
+    k.push_back({p + ".misalign", 's', &t.misalign_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + ".misalign_urad", 'v', nullptr, t.misalign_sigma_urad, 3, 1, 0, false, inf});
     // 1 arcsec = pi/648000 rad = 4.84813681109536 urad
     k.push_back({p + ".misalign_arcsec", 'v', nullptr, t.misalign_sigma_urad, 3,
-                 4.84813681109536, 0, false, 0});
-    k.push_back({p + ".quant", 's', &t.quant_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + "." + lsb_key, 'v', nullptr, t.lsb, 3, 1, 0, true, 0});
-    k.push_back({p + ".range", 's', &t.range_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + "." + range_key, 'v', nullptr, t.range, 3, 1, 0, true, 0});
-    k.push_back({p + ".vib", 's', &t.vib_on, nullptr, 0, 1, 0, false, 0});
-    k.push_back({p + ".vib_gain", 'v', nullptr, t.vib_gain, 3, 1, 1, false, 0});
-    k.push_back({p + ".vib_gain_ref_gpp", 'v', nullptr, t.vib_gain_ref_g_pp, 3, 1, 0, true, 0});
-    k.push_back({p + ".vib_shift_" + bu, 'v', nullptr, t.vib_shift_sigma, 3, 1, 0, false, 0});
-    k.push_back({p + ".vib_shift_ref_gpp", 'v', nullptr, t.vib_shift_ref_g_pp, 3, 1, 0, true, 0});
-    k.push_back({p + ".temp", 's', &t.temp_on, nullptr, 0, 1, 0, false, 0});
+                 4.84813681109536, 0, false, inf});
+    k.push_back({p + ".quant", 's', &t.quant_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + "." + lsb_key, 'v', nullptr, t.lsb, 3, 1, 0, true, inf});
+    k.push_back({p + ".range", 's', &t.range_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + "." + range_key, 'v', nullptr, t.range, 3, 1, 0, true, inf});
+    k.push_back({p + ".vib", 's', &t.vib_on, nullptr, 0, 1, 0, false, inf});
+    k.push_back({p + ".vib_gain", 'v', nullptr, t.vib_gain, 3, 1, 1, false, inf});
+    k.push_back({p + ".vib_gain_ref_gpp", 'v', nullptr, t.vib_gain_ref_g_pp, 3, 1, 0, true, inf});
+    k.push_back({p + ".vib_shift_" + bu, 'v', nullptr, t.vib_shift_sigma, 3, 1, 0, false, inf});
+    k.push_back({p + ".vib_shift_ref_gpp", 'v', nullptr, t.vib_shift_ref_g_pp, 3, 1, 0, true, inf});
+    k.push_back({p + ".temp", 's', &t.temp_on, nullptr, 0, 1, 0, false, inf});
     k.push_back({p + ".temp_bias_" + bu + "_per_degc_per_min", 'v', nullptr,
-                 t.temp_bias_per_degC_per_min, 3, 1, -inf, false, 0});
+                 t.temp_bias_per_degC_per_min, 3, 1, -inf, false, inf});
     k.push_back({p + ".temp_noise_per_degc", 'v', nullptr, t.temp_noise_per_degC, 3, 1, 0,
-                 false, 0});
-    k.push_back({p + ".temp_ref_degc", 'n', nullptr, &t.temp_ref_degC, 1, 1, -273.15, false, 0});
+                 false, inf});
+    k.push_back({p + ".temp_ref_degc", 'n', nullptr, &t.temp_ref_degC, 1, 1, -273.15, false, inf});
   };
   triad("gyro", s.gyro, "dph", "arw_dpsh", "lsb_rad", "range_dps");
   triad("accel", s.accel, "ug", "vrw_mpsph", "lsb_mps", "range_g");
-  k.push_back({"board.drop", 's', &s.drop_on, nullptr, 0, 1, 0, false, 0});
+  k.push_back({"board.drop", 's', &s.drop_on, nullptr, 0, 1, 0, false, inf});
   k.push_back({"board.drop_rate", 'n', nullptr, &s.drop_rate, 1, 1, 0, false, 1});
-  k.push_back({"board.spike", 's', &s.spike_on, nullptr, 0, 1, 0, false, 0});
+  k.push_back({"board.spike", 's', &s.spike_on, nullptr, 0, 1, 0, false, inf});
   k.push_back({"board.spike_rate", 'n', nullptr, &s.spike_rate, 1, 1, 0, false, 1});
-  k.push_back({"board.spike_gyro_dps", 'n', nullptr, &s.spike_gyro_dps, 1, 1, 0, false, 0});
-  k.push_back({"board.spike_accel_mps2", 'n', nullptr, &s.spike_accel_mps2, 1, 1, 0, false, 0});
-  k.push_back({"vib.band_hz", 'v', nullptr, s.vib_band_hz, 2, 1, 0, true, 0});
+  k.push_back({"board.spike_gyro_dps", 'n', nullptr, &s.spike_gyro_dps, 1, 1, 0, false, inf});
+  k.push_back({"board.spike_accel_mps2", 'n', nullptr, &s.spike_accel_mps2, 1, 1, 0, false, inf});
+  k.push_back({"vib.band_hz", 'v', nullptr, s.vib_band_hz, 2, 1, 0, true, inf});
   return k;
 }
 
@@ -235,12 +235,12 @@ bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &
     for (double x : nums) {
       double v = x * kd->scale;
       bool bad_lo = kd->lo_open ? !(v > kd->lo) : !(v >= kd->lo);
-      bool bad_hi = kd->hi > kd->lo && !(v < kd->hi);
+      bool bad_hi = !(v < kd->hi);
       if (bad_lo || bad_hi) {
         std::ostringstream m;
         m << "'" << key << "': " << x << " is out of range (must be "
           << (kd->lo_open ? "> " : ">= ") << kd->lo / kd->scale;
-        if (kd->hi > kd->lo) m << " and < " << kd->hi;
+        if (std::isfinite(kd->hi)) m << " and < " << kd->hi;
         m << ")";
         return fail(m.str());
       }

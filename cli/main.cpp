@@ -19,6 +19,7 @@ const command commands[] = {
   /* one line per subcommand, kept in this order */
   {"help", cmd_help, "list the commands"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
+  {"allan", bn::cmd_allan, "Allan deviation of a static log: ARW/VRW, bias instability, RRW, SVG plot"},
 };
 
 void usage(FILE *f)

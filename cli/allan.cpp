@@ -1,0 +1,451 @@
+// allan.cpp: `borenav allan`, the overlapping Allan deviation of each channel
+// of a static LN-200 log (allan.h for the equations; docs/cli.md).
+#include "allan.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "table_io.h"
+
+#if __has_include("ln200_log.h")
+#include "ln200_log.h"
+#else
+// Until the replay branch's LN-200 reader (cli/ln200_log.h) is on main: the
+// subset of its API this command uses, same behaviour on good logs (six
+// numbers per line after an optional t_s; '#' and blank lines skipped).
+// Removed when ln200_log.h arrives.
+#include <string>
+namespace bn {
+struct ln200_options {
+  double rate_hz = 0.0;
+  bool time_column = false;
+  bool increments = false;
+};
+struct ln200_record {
+  double t_s = 0.0, dt_s = 0.0, raw[6] = {};
+  long line_no = 0;
+  bool gap = false;
+};
+class ln200_reader {
+ public:
+  ln200_reader(std::FILE *f, const std::string &name, const ln200_options &opt)
+      : f_(f), name_(name == "-" ? "stdin" : name), opt_(opt) {}
+  int next(ln200_record &r, std::string &err)
+  {
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, f_)) {
+      ++line_;
+      std::vector<double> v;
+      std::string reason;
+      const char *b = buf;
+      while (*b == ' ' || *b == '\t') ++b;
+      if (*b == '#' || *b == '\n' || *b == '\r' || *b == 0) continue;
+      std::string line(b);
+      for (char &c : line)
+        if (c == ' ' || c == '\t') c = ',';
+      std::string packed;
+      for (std::size_t i = 0; i < line.size(); ++i)
+        if (!(line[i] == ',' && (packed.empty() || packed.back() == ','))) packed += line[i];
+      while (!packed.empty() && (packed.back() == ',' || packed.back() == '\n' || packed.back() == '\r'))
+        packed.pop_back();
+      const long want = opt_.time_column ? 7 : 6;
+      if (!parse_csv_numbers(packed.data(), packed.size(), want, v, reason)) {
+        err = name_ + ":" + std::to_string(line_) + ": " + reason;
+        return -1;
+      }
+      const double dt_nom = 1.0 / opt_.rate_hz;
+      const int o = opt_.time_column ? 1 : 0;
+      r.t_s = o ? v[0] : static_cast<double>(n_ + 1) * dt_nom;
+      if (o && n_ > 0 && !(r.t_s > t_prev_)) {
+        err = name_ + ":" + std::to_string(line_) + ": time does not increase";
+        return -1;
+      }
+      r.dt_s = (o && n_ > 0) ? r.t_s - t_prev_ : dt_nom;
+      r.gap = r.dt_s > 1.5 * dt_nom;
+      if (r.gap) ++gaps_;
+      for (int k = 0; k < 6; ++k) r.raw[k] = v[static_cast<std::size_t>(k + o)];
+      r.line_no = line_;
+      t_prev_ = r.t_s;
+      ++n_;
+      return 1;
+    }
+    return 0;
+  }
+  long gaps() const { return gaps_; }
+
+ private:
+  std::FILE *f_;
+  std::string name_;
+  ln200_options opt_;
+  long line_ = 0, n_ = 0, gaps_ = 0;
+  double t_prev_ = 0.0;
+};
+}  // namespace bn
+#endif
+
+namespace bn {
+
+std::vector<allan_point> allan_overlapping(std::vector<double> &y, double dt)
+{
+  std::vector<allan_point> out;
+  const long n = static_cast<long>(y.size());
+  if (n < 3 || !(dt > 0.0)) return out;
+  double mean = 0.0;
+  for (double v : y) mean += v;
+  mean /= static_cast<double>(n);
+  // theta_j, j = 0..N, stored with theta_0 = 0 implied: y becomes theta_1..N
+  // (the mean removed first: it cancels in the second difference, and
+  // keeping it would cost precision in the cumulative sum)
+  double acc = 0.0;
+  for (double &v : y) {
+    acc += (v - mean) * dt;
+    v = acc;
+  }
+  auto theta = [&](long j) { return j == 0 ? 0.0 : y[static_cast<std::size_t>(j - 1)]; };
+  std::set<long> ms;
+  for (long m = 1; m <= (n - 1) / 2; m *= 2) ms.insert(m);
+  for (double tau : {1.0, 3.0}) {
+    double m = tau / dt;
+    long mi = std::lround(m);
+    if (mi >= 1 && std::fabs(m - static_cast<double>(mi)) < 1e-9 * m && mi <= (n - 1) / 2)
+      ms.insert(mi);
+  }
+  for (long m : ms) {
+    double s = 0.0;
+    const long terms = n - 2 * m + 1;
+    for (long j = 0; j < terms; ++j) {
+      const double d = theta(j + 2 * m) - 2.0 * theta(j + m) + theta(j);
+      s += d * d;
+    }
+    const double tau = static_cast<double>(m) * dt;
+    const double avar = s / (2.0 * tau * tau * static_cast<double>(terms));
+    out.push_back({tau, m, std::sqrt(avar), n / m});
+  }
+  return out;
+}
+
+allan_readings allan_read(const std::vector<allan_point> &c)
+{
+  allan_readings r;
+  r.rrw = std::numeric_limits<double>::quiet_NaN();
+  if (c.empty()) return r;
+  const allan_point *w = &c.front();
+  for (const allan_point &p : c)
+    if (std::fabs(p.tau_s - 1.0) < 1e-9) w = &p;
+  r.white = w->adev * std::sqrt(w->tau_s);
+  r.white_tau_s = w->tau_s;
+  // the flat part of the curve (zero log-log slope), over the
+  // well-determined taus (>= 8 clusters: the ADEV's relative uncertainty
+  // there is below about 25 %): for white + flicker or white + rate random
+  // walk it is the minimum; for a first-order Gauss-Markov bias it is the
+  // hump's top, 0.6174 sigma at tau = 1.89 T (docs/imu_model.md)
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c[i].clusters >= 8) last = i;
+  std::size_t imin = 0;
+  for (std::size_t i = 0; i <= last; ++i)
+    if (c[i].adev < c[imin].adev) imin = i;
+  double best = HUGE_VAL;
+  for (std::size_t i = 1; i + 1 <= last; ++i) {
+    const double sl = std::log(c[i + 1].adev / c[i - 1].adev) /
+                      std::log(c[i + 1].tau_s / c[i - 1].tau_s);
+    if (std::fabs(sl) < best) {
+      best = std::fabs(sl);
+      imin = i;
+    }
+  }
+  r.bias = c[imin].adev / 0.664;
+  r.bias_tau_s = c[imin].tau_s;
+  // +1/2 slope past the minimum, on octave neighbours
+  double ksum = 0.0;
+  int kn = 0;
+  for (std::size_t i = imin + 1; i < c.size(); ++i) {
+    const double slope = std::log(c[i].adev / c[i - 1].adev) / std::log(c[i].tau_s / c[i - 1].tau_s);
+    if (slope >= 0.3 && slope <= 0.7 && c[i].clusters >= 4) {
+      ksum += c[i].adev * std::sqrt(3.0 / c[i].tau_s);
+      ++kn;
+    }
+  }
+  if (kn > 0) r.rrw = ksum / kn;
+  return r;
+}
+
+namespace {
+
+const double kRadToDeg = 180.0 / 3.14159265358979323846;
+const double kG0 = 9.80665;
+const char *kChan[6] = {"wx", "wy", "wz", "fx", "fy", "fz"};
+
+// The SVG plot: two log-log panels (gyros in deg/h, accelerometers in ug)
+// with decade ticks and grid, a legend, axis titles with units.
+std::string svg_plot(const std::vector<std::vector<allan_point>> &curves, const std::string &title)
+{
+  const char *colors[3] = {"#d62728", "#2ca02c", "#1f77b4"};
+  const double W = 1000, H = 460, pw = 400, ph = 320, top = 60;
+  const double left[2] = {90, 590};
+  std::string s;
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
+                "viewBox=\"0 0 %g %g\" font-family=\"sans-serif\" font-size=\"12\">\n"
+                "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                W, H, W, H);
+  s += b;
+  std::string t = title;
+  for (char &ch : t)
+    if (ch == '<' || ch == '>' || ch == '&') ch = '_';
+  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+                "Overlapping Allan deviation: %s</text>\n", W / 2, t.c_str());
+  s += b;
+  for (int panel = 0; panel < 2; ++panel) {
+    const double scale = panel == 0 ? kRadToDeg * 3600.0 : 1e6 / kG0;  // deg/h | ug
+    double tmin = HUGE_VAL, tmax = 0, amin = HUGE_VAL, amax = 0;
+    for (int ch = 3 * panel; ch < 3 * panel + 3; ++ch)
+      for (const allan_point &p : curves[static_cast<std::size_t>(ch)]) {
+        const double a = p.adev * scale;
+        if (!(a > 0)) continue;
+        tmin = std::min(tmin, p.tau_s);
+        tmax = std::max(tmax, p.tau_s);
+        amin = std::min(amin, a);
+        amax = std::max(amax, a);
+      }
+    const double x0 = left[panel], y0 = top;
+    std::snprintf(b, sizeof b,
+                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
+                  "stroke=\"black\"/>\n", x0, y0, pw, ph);
+    s += b;
+    const char *ylab = panel == 0 ? "Allan deviation (deg/h)" : "Allan deviation (ug)";
+    std::snprintf(b, sizeof b,
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">averaging time tau (s)</text>\n"
+                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 %g %g)\">"
+                  "%s</text>\n",
+                  x0 + pw / 2, y0 + ph + 40, x0 - 60, y0 + ph / 2, x0 - 60, y0 + ph / 2, ylab);
+    s += b;
+    if (!(tmax > 0) || !(amax > 0)) continue;
+    const double lx0 = std::floor(std::log10(tmin)), lx1 = std::max(lx0 + 1, std::ceil(std::log10(tmax)));
+    const double ly0 = std::floor(std::log10(amin)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(amax)));
+    auto X = [&](double tau) { return x0 + (std::log10(tau) - lx0) / (lx1 - lx0) * pw; };
+    auto Y = [&](double a) { return y0 + ph - (std::log10(a) - ly0) / (ly1 - ly0) * ph; };
+    for (double e = lx0; e <= lx1 + 0.5; e += 1) {
+      const double x = X(std::pow(10.0, e));
+      std::snprintf(b, sizeof b,
+                    "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>\n"
+                    "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">1e%d</text>\n",
+                    x, y0, x, y0 + ph, x, y0 + ph + 18, static_cast<int>(e));
+      s += b;
+    }
+    for (double e = ly0; e <= ly1 + 0.5; e += 1) {
+      const double y = Y(std::pow(10.0, e));
+      std::snprintf(b, sizeof b,
+                    "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>\n"
+                    "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                    x0, y, x0 + pw, y, x0 - 6, y + 4, static_cast<int>(e));
+      s += b;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const auto &cv = curves[static_cast<std::size_t>(3 * panel + k)];
+      std::string pts;
+      for (const allan_point &p : cv) {
+        const double a = p.adev * scale;
+        if (!(a > 0)) continue;
+        std::snprintf(b, sizeof b, "%.1f,%.1f ", X(p.tau_s), Y(a));
+        pts += b;
+      }
+      std::snprintf(b, sizeof b,
+                    "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" points=\"%s\"/>\n"
+                    "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" stroke-width=\"2\"/>\n"
+                    "<text x=\"%g\" y=\"%g\">%s</text>\n",
+                    colors[k], pts.c_str(), x0 + pw - 70, y0 + 16 + 16.0 * k, x0 + pw - 50,
+                    y0 + 16 + 16.0 * k, colors[k], x0 + pw - 44, y0 + 20 + 16.0 * k,
+                    kChan[3 * panel + k]);
+      s += b;
+    }
+  }
+  s += "</svg>\n";
+  return s;
+}
+
+void usage(std::FILE *f)
+{
+  std::fprintf(
+      f,
+      "usage: borenav allan LOG --rate HZ [--increments] [--time-column]\n"
+      "                     [-o TABLE.csv] [--svg PLOT.svg]\n"
+      "Overlapping Allan deviation of the six channels of a static LN-200 log\n"
+      "(docs/formats.md; '-' reads stdin) at octave-spaced tau, plus tau = 1 s and 3 s.\n"
+      "  --rate HZ       the log's sample rate (Hz), required\n"
+      "  --increments    the log holds increments (rad, m/s) instead of rates\n"
+      "  --time-column   a leading t_s column; samples are treated as uniform at\n"
+      "                  --rate (gaps are counted and reported)\n"
+      "  -o TABLE.csv    the curve: tau_s, m, clusters, adev_wx_dph..adev_wz_dph,\n"
+      "                  adev_fx_ug..adev_fz_ug\n"
+      "  --svg PLOT.svg  log-log plot of the curves\n"
+      "Prints per channel: the mean (deg/h, m/s^2), the white noise read at\n"
+      "tau = 1 s (ARW deg/sqrt(h), VRW m/s/sqrt(h)), the bias instability\n"
+      "(min ADEV / 0.664; deg/h, ug) with its tau, and the rate random walk on a\n"
+      "+1/2 slope (deg/h/sqrt(h), ug/sqrt(h); '-' when there is none).\n");
+}
+
+}  // namespace
+
+int cmd_allan(int argc, char **argv)
+{
+  std::string log, out_csv, out_svg;
+  ln200_options opt;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto need = [&](const char *what) -> const char * {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "borenav allan: %s needs %s\n", a.c_str(), what);
+        return nullptr;
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return EXIT_OK;
+    } else if (a == "--rate") {
+      const char *v = need("a rate in Hz");
+      if (!v) return EXIT_USAGE;
+      double r;
+      if (!parse_double(v, v + std::strlen(v), r) || !(r > 0)) {
+        std::fprintf(stderr, "borenav allan: --rate '%s' is not a positive number\n", v);
+        return EXIT_USAGE;
+      }
+      opt.rate_hz = r;
+    } else if (a == "--increments") {
+      opt.increments = true;
+    } else if (a == "--time-column") {
+      opt.time_column = true;
+    } else if (a == "-o") {
+      const char *v = need("a file name");
+      if (!v) return EXIT_USAGE;
+      out_csv = v;
+    } else if (a == "--svg") {
+      const char *v = need("a file name");
+      if (!v) return EXIT_USAGE;
+      out_svg = v;
+    } else if (log.empty() && (a == "-" || a[0] != '-')) {
+      log = a;
+    } else {
+      std::fprintf(stderr, "borenav allan: unknown option '%s'\n", a.c_str());
+      usage(stderr);
+      return EXIT_USAGE;
+    }
+  }
+  if (log.empty() || !(opt.rate_hz > 0)) {
+    std::fprintf(stderr, "borenav allan: %s\n", log.empty() ? "no LOG given" : "--rate is required");
+    usage(stderr);
+    return EXIT_USAGE;
+  }
+  std::FILE *f = log == "-" ? stdin : std::fopen(log.c_str(), "rb");
+  if (!f) {
+    std::fprintf(stderr, "%s:0: cannot open: %s\n", log.c_str(), std::strerror(errno));
+    return EXIT_IO;
+  }
+  const double dt = 1.0 / opt.rate_hz;
+  std::vector<std::vector<double>> ch(6);
+  {
+    ln200_reader rd(f, log, opt);
+    ln200_record r;
+    std::string err;
+    int st;
+    while ((st = rd.next(r, err)) == 1) {
+      for (int k = 0; k < 6; ++k)
+        ch[static_cast<std::size_t>(k)].push_back(opt.increments ? r.raw[k] / r.dt_s : r.raw[k]);
+    }
+    if (f != stdin) std::fclose(f);
+    if (st < 0) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return EXIT_DATA;
+    }
+    if (rd.gaps() > 0)
+      std::fprintf(stderr, "borenav allan: %ld time gaps; samples treated as uniform at %g Hz\n",
+                   rd.gaps(), opt.rate_hz);
+  }
+  const std::size_t n = ch[0].size();
+  if (n < 9) {
+    std::fprintf(stderr, "%s: %zu samples: too few for an Allan deviation (at least 9)\n",
+                 log.c_str(), n);
+    return EXIT_DATA;
+  }
+  std::vector<double> means(6, 0.0);
+  for (int k = 0; k < 6; ++k) {
+    for (double v : ch[static_cast<std::size_t>(k)]) means[static_cast<std::size_t>(k)] += v;
+    means[static_cast<std::size_t>(k)] /= static_cast<double>(n);
+  }
+  std::vector<std::vector<allan_point>> curves(6);
+  for (int k = 0; k < 6; ++k) {
+    curves[static_cast<std::size_t>(k)] = allan_overlapping(ch[static_cast<std::size_t>(k)], dt);
+    std::vector<double>().swap(ch[static_cast<std::size_t>(k)]);
+  }
+  const double dph = kRadToDeg * 3600.0, ug = 1e6 / kG0;
+  if (!out_csv.empty()) {
+    std::FILE *o = std::fopen(out_csv.c_str(), "wb");
+    if (!o) {
+      std::fprintf(stderr, "%s:0: cannot write: %s\n", out_csv.c_str(), std::strerror(errno));
+      return EXIT_IO;
+    }
+    table_writer w(o, {{"tau_s", 6}, {"m", 0}, {"clusters", 0}, {"adev_wx_dph", 9},
+                       {"adev_wy_dph", 9}, {"adev_wz_dph", 9}, {"adev_fx_ug", 6},
+                       {"adev_fy_ug", 6}, {"adev_fz_ug", 6}});
+    w.header();
+    for (std::size_t i = 0; i < curves[0].size(); ++i) {
+      const allan_point &p = curves[0][i];
+      double row[9] = {p.tau_s, static_cast<double>(p.m), static_cast<double>(p.clusters)};
+      for (int k = 0; k < 6; ++k)
+        row[3 + k] = curves[static_cast<std::size_t>(k)][i].adev * (k < 3 ? dph : ug);
+      w.row(row);
+    }
+    if (std::fclose(o) != 0) {
+      std::fprintf(stderr, "%s:0: write failed\n", out_csv.c_str());
+      return EXIT_IO;
+    }
+  }
+  if (!out_svg.empty()) {
+    std::FILE *o = std::fopen(out_svg.c_str(), "wb");
+    if (!o) {
+      std::fprintf(stderr, "%s:0: cannot write: %s\n", out_svg.c_str(), std::strerror(errno));
+      return EXIT_IO;
+    }
+    const std::string svg = svg_plot(curves, log);
+    std::fwrite(svg.data(), 1, svg.size(), o);
+    if (std::fclose(o) != 0) {
+      std::fprintf(stderr, "%s:0: write failed\n", out_svg.c_str());
+      return EXIT_IO;
+    }
+  }
+  std::printf("# borenav allan %s: %zu samples at %g Hz (%.1f s)\n", log.c_str(), n, opt.rate_hz,
+              static_cast<double>(n) * dt);
+  std::printf("%-3s %16s %24s %26s %12s %22s\n", "ch", "mean", "white (tau)", "bias instability",
+              "at tau", "rate random walk");
+  for (int k = 0; k < 6; ++k) {
+    const allan_readings r = allan_read(curves[static_cast<std::size_t>(k)]);
+    char rrw[64];
+    if (k < 3) {
+      // ARW deg/sqrt(h) = N [deg/h sqrt(s)] / 60; K deg/h/sqrt(h) = K [deg/h/sqrt(s)] * 60
+      if (std::isnan(r.rrw)) std::snprintf(rrw, sizeof rrw, "-");
+      else std::snprintf(rrw, sizeof rrw, "%.4g deg/h/sqrt(h)", r.rrw * dph * 60.0);
+      std::printf("%-3s %10.5g deg/h %9.5g deg/sqrt(h) (%gs) %15.5g deg/h %10g s %22s\n", kChan[k],
+                  means[static_cast<std::size_t>(k)] * dph, r.white * dph / 60.0, r.white_tau_s,
+                  r.bias * dph, r.bias_tau_s, rrw);
+    } else {
+      if (std::isnan(r.rrw)) std::snprintf(rrw, sizeof rrw, "-");
+      else std::snprintf(rrw, sizeof rrw, "%.4g ug/sqrt(h)", r.rrw * ug * 60.0);
+      std::printf("%-3s %10.7g m/s^2 %9.5g m/s/sqrt(h) (%gs) %15.5g ug    %10g s %22s\n", kChan[k],
+                  means[static_cast<std::size_t>(k)], r.white * 60.0, r.white_tau_s, r.bias * ug,
+                  r.bias_tau_s, rrw);
+    }
+  }
+  return EXIT_OK;
+}
+
+}  // namespace bn
