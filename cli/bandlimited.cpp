@@ -16,6 +16,17 @@ bandlimited::bandlimited(rng &g, double rms, double f_lo_hz, double f_hi_hz, int
   }
 }
 
+double bandlimited::rms_of_average(double T) const
+{
+  double s = 0.0;
+  for (double w : w_) {
+    const double h = 0.5 * w * T;
+    const double sc = h == 0.0 ? 1.0 : std::sin(h) / h;
+    s += sc * sc;
+  }
+  return amp_ * std::sqrt(0.5 * s);
+}
+
 double bandlimited::a(double t) const
 {
   double s = 0.0;

@@ -37,6 +37,10 @@ class bandlimited {
   // exact integral of a over [t0, t1]: v(t1) - v(t0)
   double integral(double t0, double t1) const { return v(t1) - v(t0); }
   double rms() const { return rms_; }
+  // rms of the T-second running average of a (T > 0): the average shrinks
+  // each component by sinc(w_k T / 2) = sin(w_k T/2) / (w_k T/2), so
+  //   rms_T = A sqrt(sum_k sinc^2(w_k T / 2) / 2).
+  double rms_of_average(double T) const;
   static double rms_from_pp(double pp) { return pp / 2.8284271247461903; }
 
  private:

@@ -62,6 +62,7 @@ imu_model::imu_model(const imu_spec &spec, std::uint64_t seed)
       }
       // the parasitic vibration oscillation: unit rms, scaled per sample
       st.osc[i] = bandlimited(gosc, 1.0, spec_.vib_band_hz[0], spec_.vib_band_hz[1]);
+      st.osc_rms400[i] = st.osc[i].rms_of_average(1.0 / 400.0);
     }
   }
 }
@@ -104,11 +105,14 @@ void imu_model::step_triad(int k, const double *x, double dt, double t, const im
       v += kt * rw * sqdt * white_n[i];
     }
     if (s.vib_on && c.vibrating && s.white_on && L > 0.0) {
-      // rms rate of the oscillation: sqrt(G^2 - 1) sigma_400 L / L_ref, with
-      // sigma_400 = rw * sqrt(400 Hz) the white noise's per-sample std at
-      // the LN-200's 400 Hz as a rate
+      // rms of the oscillation's 400 Hz samples (each the average over
+      // 2.5 ms, as the LN-200's output): sqrt(G^2 - 1) sigma_400 L / L_ref,
+      // with sigma_400 = rw * sqrt(400 Hz) the white noise's per-sample sd
+      // as a rate; divided by the unit oscillation's 2.5 ms-average rms
+      // (about 0.9: the sinc loss of a ~100 Hz signal averaged over 2.5 ms)
       const double G = s.vib_gain[i];
-      const double amp = std::sqrt(G * G - 1.0) * rw * 20.0 * (L / s.vib_gain_ref_g_pp[i]);
+      const double amp = std::sqrt(G * G - 1.0) * rw * 20.0 * (L / s.vib_gain_ref_g_pp[i]) /
+                         st.osc_rms400[i];
       v += amp * st.osc[i].integral(t - dt, t);
     }
     if (s.range_on) {
