@@ -142,24 +142,31 @@ allan_readings allan_read(const std::vector<allan_point> &c)
     if (std::fabs(p.tau_s - 1.0) < 1e-9) w = &p;
   r.white = w->adev * std::sqrt(w->tau_s);
   r.white_tau_s = w->tau_s;
-  // the flat part of the curve (zero log-log slope), over the
-  // well-determined taus (>= 8 clusters: the ADEV's relative uncertainty
-  // there is below about 25 %): for white + flicker or white + rate random
-  // walk it is the minimum; for a first-order Gauss-Markov bias it is the
-  // hump's top, 0.6174 sigma at tau = 1.89 T (docs/imu_model.md)
+  // the flat part of the curve, over the well-determined taus (>= 8
+  // clusters: the ADEV's relative uncertainty there is below about 25 %):
+  // the first local minimum (white + flicker floor, white + rate random
+  // walk, white + the rising side of a Gauss-Markov hump); without one, the
+  // point of smallest |log-log slope| (a pure Gauss-Markov hump's top,
+  // 0.6174 sigma at tau = 1.89 T; docs/imu_model.md)
   std::size_t last = 0;
   for (std::size_t i = 0; i < c.size(); ++i)
     if (c[i].clusters >= 8) last = i;
   std::size_t imin = 0;
-  for (std::size_t i = 0; i <= last; ++i)
-    if (c[i].adev < c[imin].adev) imin = i;
-  double best = HUGE_VAL;
-  for (std::size_t i = 1; i + 1 <= last; ++i) {
-    const double sl = std::log(c[i + 1].adev / c[i - 1].adev) /
-                      std::log(c[i + 1].tau_s / c[i - 1].tau_s);
-    if (std::fabs(sl) < best) {
-      best = std::fabs(sl);
+  bool local = false;
+  for (std::size_t i = 1; i + 1 <= last && !local; ++i)
+    if (c[i].adev <= c[i - 1].adev && c[i].adev <= c[i + 1].adev) {
       imin = i;
+      local = true;
+    }
+  if (!local) {
+    double best = HUGE_VAL;
+    for (std::size_t i = 1; i + 1 <= last; ++i) {
+      const double sl = std::log(c[i + 1].adev / c[i - 1].adev) /
+                        std::log(c[i + 1].tau_s / c[i - 1].tau_s);
+      if (std::fabs(sl) < best) {
+        best = std::fabs(sl);
+        imin = i;
+      }
     }
   }
   r.bias = c[imin].adev / 0.664;

@@ -11,10 +11,11 @@
 //   white     N = ADEV(1 s) * sqrt(1 s) on the -1/2 slope (ARW, VRW); when
 //             tau = 1 s is not a multiple of dt, ADEV(tau0) sqrt(tau0) at the
 //             smallest tau;
-//   bias      B = ADEV / 0.664 at the flattest point of the curve (the
-//             smallest |log-log slope| between neighbours; the minimum for a
-//             flicker floor, the top of the hump for a Gauss-Markov bias),
-//             over the taus with at least 8 non-overlapping clusters;
+//   bias      B = ADEV / 0.664 at the flat part of the curve: its first
+//             local minimum (a flicker floor; white + rate random walk;
+//             white + the rising side of a Gauss-Markov bias), or without
+//             one the point of smallest |log-log slope| (a Gauss-Markov
+//             hump's top), over the taus with at least 8 clusters;
 //   rrw       K = ADEV(tau) sqrt(3 / tau) averaged over the taus past the
 //             minimum where the log-log slope lies in [0.3, 0.7]; NaN when
 //             there is no +1/2 slope.
