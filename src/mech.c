@@ -87,6 +87,27 @@ void bn_nav_state_set(bn_nav_state *x, bn_real lat_rad, bn_real lon_rad, bn_real
   bn_v3_set(x->rv_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
 }
 
+/* value = hi + lo with hi = (bn_real)v.  The volatile is a workaround, not
+ * style: GCC 12's SLP vectorizer (-O2 and -O3 on x86-64) folds the
+ * double -> float -> double round trip of two such splits into an identity
+ * and returns lo = 0 (seen here: a float build started 0.06 m east of where
+ * it was told; tests/unit/test_nav.c catches it).  Forcing the float through
+ * memory keeps the rounding.  Called once per initialisation, not per sample. */
+static void bn_split(double v, bn_real *hi, bn_real *lo)
+{
+  volatile bn_real h = (bn_real)v;
+  bn_real hv = h;
+  *hi = hv;
+  *lo = (bn_real)(v - (double)hv);
+}
+
+void bn_nav_state_set_position(bn_nav_state *x, double lat_rad, double lon_rad, double h_m)
+{
+  bn_split(lat_rad, &x->lat_rad, &x->lat_lo);
+  bn_split(lon_rad, &x->lon_rad, &x->lon_lo);
+  bn_split(h_m, &x->h_m, &x->h_lo);
+}
+
 double bn_nav_state_lat(const bn_nav_state *x) { return (double)x->lat_rad + (double)x->lat_lo; }
 double bn_nav_state_lon(const bn_nav_state *x) { return (double)x->lon_rad + (double)x->lon_lo; }
 double bn_nav_state_h(const bn_nav_state *x) { return (double)x->h_m + (double)x->h_lo; }

@@ -132,6 +132,11 @@ void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4]);
  *  correcting q_b2l from outside (an aiding filter). */
 void bn_nav_state_fold(bn_nav_state *x);
 
+/** Set the position from double values, split into the compensated pairs
+ *  (value = hi + lo), so a float build starts where it was told to: a float
+ *  latitude alone is off by up to 0.2 m. */
+void bn_nav_state_set_position(bn_nav_state *x, double lat_rad, double lon_rad, double h_m);
+
 /** Full-precision position (double, whatever bn_real is). */
 double bn_nav_state_lat(const bn_nav_state *x);
 double bn_nav_state_lon(const bn_nav_state *x);

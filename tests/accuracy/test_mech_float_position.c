@@ -64,6 +64,7 @@ int main(void)
     cfg.hold_height_m = (bn_real)h0;
     bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
                      (bn_real)roll, (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
     bn_mech_init(&m, &cfg, &x0);
     bn_euler_to_dcm((bn_real)pitch, (bn_real)roll, (bn_real)azi, C);
     for (k = 1; k <= n; ++k) {

@@ -73,6 +73,7 @@ static void stationary(double rate_hz, double T)
   char label[96];
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
                    (bn_real)roll, (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
   bn_mech_init(&m, &cfg, &x0);
   stationary_sample(&cfg.earth, rate_hz, pitch, roll, azi, &s);
   for (k = 0; k < n; ++k) {
@@ -122,6 +123,7 @@ static void schuler(void)
   cfg.hold_height_m = (bn_real)h0;
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
                    (bn_real)roll, (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
   bn_mech_init(&m, &cfg, &x0);
   stationary_sample(&cfg.earth, rate_hz, pitch, roll, azi, &s);
   for (k = 1; k <= n; ++k) {

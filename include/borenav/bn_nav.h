@@ -1,0 +1,101 @@
+/**
+ * @file bn_nav.h
+ * @brief The facade: one call per IMU sample runs the whole per-sample path.
+ *
+ * bn_nav_step(&nav, &raw_sample), top to bottom (src/nav.c):
+ *   1. bn_ekf_compensate   sensor compensation with the filter's estimates
+ *   2. bn_zupt_step        stationary detector (compensated, unfiltered)
+ *   3. bn_ekf_accumulate   interval sums for the next prediction
+ *   4. bn_mech_step        strapdown mechanization
+ *   5. every predict_n samples: bn_ekf_predict, then while stationary
+ *      bn_ekf_update_zupt and bn_ekf_update_zaru (mean rate since the last
+ *      ZARU), then bn_ekf_feedback
+ * Aiding that arrives from outside (height from the pipe tally, later
+ * measured depth) goes through bn_nav_aid_*() whenever it is available.
+ * The firmware's ISR and `borenav replay` call exactly this.
+ */
+#ifndef BORENAV_BN_NAV_H
+#define BORENAV_BN_NAV_H
+
+#include "bn_config.h"
+#include "bn_ekf.h"
+#include "bn_mech.h"
+#include "bn_zupt.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  bn_mech_cfg mech;
+  bn_ekf_cfg ekf;
+  bn_zupt_cfg zupt;
+  uint8_t filter;          /**< 1: run the EKF; 0: mechanization only */
+  uint8_t zupt_on;         /**< 1: ZUPT (and ZARU if zaru) while stationary */
+  uint8_t zaru;            /**< 1: ZARU while stationary */
+  uint16_t predict_n;      /**< samples per prediction (40 at 400 Hz: 10 Hz) */
+  bn_real zupt_sigma_mps;  /**< ZUPT pseudo-measurement sigma (m/s) */
+} bn_nav_cfg;
+
+/** Solution flags (bit field). */
+enum {
+  BN_NAV_STATIONARY = 1,   /**< the detector (or a schedule) says stationary */
+  BN_NAV_ZUPT_DONE = 2,    /**< a ZUPT was applied at this step */
+  BN_NAV_REJECTED = 4,     /**< an update at this step was rejected by its gate */
+  BN_NAV_UNHEALTHY = 8     /**< the filter's health flags are set (bn_ekf_health) */
+};
+
+typedef struct {
+  bn_nav_cfg cfg;
+  bn_mech mech;
+  bn_ekf ekf;
+  bn_zupt zupt;
+  uint16_t since_predict;
+  bn_real w_sum[3];        /**< sum of compensated dtheta while stationary (rad) */
+  bn_real w_T;             /**< its duration (s) */
+  unsigned flags;          /**< BN_NAV_* of the last step */
+  bn_ekf_innov last_zupt[3], last_zaru[3], last_height;
+  uint32_t n_samples, n_zupt, n_zaru, n_height, n_rejected;
+} bn_nav;
+
+/** Defaults for an LN-200 at rate_hz: filter on, ZUPT + ZARU on, prediction
+ *  at 10 Hz, ZUPT sigma 0.001 m/s; the Earth model WGS84. */
+bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz);
+
+/**
+ * @return BN_OK, or the first error of bn_mech_init / bn_ekf_init /
+ *         bn_zupt_init (BN_E_ARG, BN_E_NANINF, BN_E_SINGULAR).
+ */
+bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0);
+
+/**
+ * One raw sample through the whole path.
+ * @return BN_OK; BN_E_ARG / BN_E_NANINF for a bad sample (rejected, state
+ *         unchanged); BN_E_STATE if the mechanization or the filter failed
+ *         (state kept as before the step where possible; see flags).
+ */
+bn_status bn_nav_step(bn_nav *n, const bn_sample *raw);
+
+/** Height aiding (pipe tally, known TVD): one gated update and feedback. */
+bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m);
+
+/** Force the stationary decision from a schedule (BN_ZUPT_AUTO to release). */
+void bn_nav_force_stationary(bn_nav *n, uint8_t mode);
+
+/** The navigation solution and its 1-sigma uncertainties. */
+typedef struct {
+  double lat_rad, lon_rad, h_m;
+  bn_real v_l[3];
+  bn_real q_b2l[4];
+  bn_real sigma_pos_m[3];   /**< E, N, U */
+  bn_real sigma_vel_mps[3];
+  bn_real sigma_att_rad[3]; /**< about E, N, U (U: azimuth) */
+  unsigned flags;           /**< BN_NAV_* */
+} bn_nav_solution;
+
+void bn_nav_get_solution(const bn_nav *n, bn_nav_solution *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* BORENAV_BN_NAV_H */

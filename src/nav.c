@@ -1,0 +1,152 @@
+/* bn_nav: the per-sample path, top to bottom (see bn_nav.h). */
+#include "borenav/bn_nav.h"
+
+#include <stddef.h>
+
+#include "borenav/bn_math.h"
+
+bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
+{
+  bn_nav_cfg c;
+  bn_real p = BN_R(0.1) * rate_hz;
+  c.mech = bn_mech_cfg_default();
+  c.ekf = bn_ekf_cfg_default();
+  c.zupt = bn_zupt_cfg_default(rate_hz, BN_R(9.81));
+  c.filter = 1;
+  c.zupt_on = 1;
+  c.zaru = 1;
+  c.predict_n = (uint16_t)((p < BN_R(1.0)) ? BN_R(1.0) : p);
+  c.zupt_sigma_mps = BN_R(0.001);
+  return c;
+}
+
+bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
+{
+  bn_status st;
+  bn_zupt_cfg zc;
+  if (!n || !cfg || !x0 || cfg->predict_n < 1 || !(cfg->zupt_sigma_mps > BN_R(0.0)))
+    return BN_E_ARG;
+  n->cfg = *cfg;
+  st = bn_mech_init(&n->mech, &cfg->mech, x0);
+  if (st != BN_OK) return st;
+  st = bn_ekf_init(&n->ekf, &cfg->ekf);
+  if (st != BN_OK) return st;
+  zc = cfg->zupt;
+  zc.we_rps = (bn_real)cfg->mech.earth.we_rps;
+  st = bn_zupt_init(&n->zupt, &zc);
+  if (st != BN_OK) return st;
+  n->since_predict = 0;
+  bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  n->w_T = BN_R(0.0);
+  n->flags = 0;
+  n->n_samples = n->n_zupt = n->n_zaru = n->n_height = n->n_rejected = 0;
+  return BN_OK;
+}
+
+static void bn_nav_count(bn_nav *n, const bn_ekf_innov *inf, int k)
+{
+  int i;
+  for (i = 0; i < k; ++i)
+    if (inf[i].status == BN_REJECTED) {
+      n->n_rejected++;
+      n->flags |= BN_NAV_REJECTED;
+    }
+}
+
+bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
+{
+  bn_sample s;
+  bn_status st;
+  const bn_earth *E;
+  if (!n || !raw) return BN_E_ARG;
+  if (!bn_isfinite(raw->dt_s) || !bn_isfinite(raw->dtheta_b[0]) ||
+      !bn_isfinite(raw->dtheta_b[1]) || !bn_isfinite(raw->dtheta_b[2]) ||
+      !bn_isfinite(raw->dv_b[0]) || !bn_isfinite(raw->dv_b[1]) || !bn_isfinite(raw->dv_b[2]))
+    return BN_E_NANINF;
+  if (!(raw->dt_s > BN_R(0.0))) return BN_E_ARG;
+  E = &n->cfg.mech.earth;
+  n->flags = 0;
+
+  /* 1. sensor compensation */
+  if (n->cfg.filter)
+    bn_ekf_compensate(&n->ekf, raw, &s);
+  else
+    s = *raw;
+  /* 2. stationary detector on the compensated, unfiltered sample */
+  (void)bn_zupt_step(&n->zupt, &s);
+  /* 3. interval sums with the state before the step; 4. mechanization */
+  if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &n->mech.x, E, &s);
+  st = bn_mech_step(&n->mech, &s);
+  if (st != BN_OK) return st;
+  n->n_samples++;
+  if (n->zupt.stationary) {
+    n->flags |= BN_NAV_STATIONARY;
+    bn_v3_add(n->w_sum, s.dtheta_b, n->w_sum);
+    n->w_T += s.dt_s;
+  } else {
+    bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+    n->w_T = BN_R(0.0);
+  }
+  /* 5. prediction, stationary updates, feedback */
+  if (n->cfg.filter && ++n->since_predict >= n->cfg.predict_n) {
+    n->since_predict = 0;
+    st = bn_ekf_predict(&n->ekf, &n->mech.x, E);
+    if (st < 0) return st;
+    if (n->cfg.zupt_on && n->zupt.stationary) {
+      (void)bn_ekf_update_zupt(&n->ekf, &n->mech.x, n->cfg.zupt_sigma_mps, n->last_zupt);
+      bn_nav_count(n, n->last_zupt, 3);
+      n->n_zupt++;
+      n->flags |= BN_NAV_ZUPT_DONE;
+      if (n->cfg.zaru && n->w_T > BN_R(0.0)) {
+        bn_real wm[3], sig;
+        bn_v3_scale(n->w_sum, BN_R(1.0) / n->w_T, wm);
+        /* the mean of white rate noise over w_T: ARW / sqrt(w_T) (largest axis) */
+        sig = n->cfg.ekf.arw_rad_rts[0];
+        if (n->cfg.ekf.arw_rad_rts[1] > sig) sig = n->cfg.ekf.arw_rad_rts[1];
+        if (n->cfg.ekf.arw_rad_rts[2] > sig) sig = n->cfg.ekf.arw_rad_rts[2];
+        (void)bn_ekf_update_zaru(&n->ekf, &n->mech.x, E, wm, sig / bn_sqrt(n->w_T), n->last_zaru);
+        bn_nav_count(n, n->last_zaru, 3);
+        n->n_zaru++;
+        bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+        n->w_T = BN_R(0.0);
+      }
+      bn_ekf_feedback(&n->ekf, &n->mech.x, E);
+    }
+    if (bn_ekf_health(&n->ekf, &n->mech.x)) n->flags |= BN_NAV_UNHEALTHY;
+  }
+  return BN_OK;
+}
+
+bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m)
+{
+  bn_status st;
+  if (!n) return BN_E_ARG;
+  if (!n->cfg.filter) return BN_E_STATE;
+  st = bn_ekf_update_height(&n->ekf, &n->mech.x, h_m, sigma_m, &n->last_height);
+  if (st == BN_OK) {
+    bn_ekf_feedback(&n->ekf, &n->mech.x, &n->cfg.mech.earth);
+    n->n_height++;
+  } else if (st == BN_REJECTED) {
+    n->n_rejected++;
+    n->flags |= BN_NAV_REJECTED;
+  }
+  return st;
+}
+
+void bn_nav_force_stationary(bn_nav *n, uint8_t mode) { bn_zupt_force(&n->zupt, mode); }
+
+void bn_nav_get_solution(const bn_nav *n, bn_nav_solution *o)
+{
+  int i;
+  o->lat_rad = bn_nav_state_lat(&n->mech.x);
+  o->lon_rad = bn_nav_state_lon(&n->mech.x);
+  o->h_m = bn_nav_state_h(&n->mech.x);
+  bn_v3_copy(o->v_l, n->mech.x.v_l);
+  bn_nav_state_attitude(&n->mech.x, o->q_b2l);
+  for (i = 0; i < 3; ++i) {
+    o->sigma_pos_m[i] = n->cfg.filter ? bn_ekf_sigma(&n->ekf, BN_EKF_POS + i) : BN_R(0.0);
+    o->sigma_vel_mps[i] = n->cfg.filter ? bn_ekf_sigma(&n->ekf, BN_EKF_VEL + i) : BN_R(0.0);
+    o->sigma_att_rad[i] = n->cfg.filter ? bn_ekf_sigma(&n->ekf, BN_EKF_ATT + i) : BN_R(0.0);
+  }
+  o->flags = n->flags;
+}
