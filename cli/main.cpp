@@ -18,6 +18,7 @@ struct command {
 const command commands[] = {
   /* one line per subcommand, kept in this order */
   {"help", cmd_help, "list the commands"},
+  {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
 };
 
 void usage(FILE *f)

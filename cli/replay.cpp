@@ -1,0 +1,441 @@
+// replay.cpp: `borenav replay`, free-inertial navigation of an LN-200 text
+// log (docs/cli.md).  Each log line becomes one bn_sample and one
+// bn_mech_step call, exactly as firmware drives the core; rows of the
+// trajectory CSV (docs/formats.md) are written as the log streams by, so
+// memory does not grow with the log.
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "borenav/bn_math.h"
+#include "borenav/bn_mech.h"
+#include "commands.h"
+#include "ln200_log.h"
+#include "local_frame.h"
+#include "table_io.h"
+
+namespace bn {
+
+namespace {
+
+const char *const kUsage =
+    "usage: borenav replay LOG --rate HZ --lat DEG --lon DEG --height M\n"
+    "                      --attitude PITCH,ROLL,AZIMUTH [options]\n";
+
+const char *const kHelp =
+    "Free-inertial navigation of an LN-200 text log: one mechanization step per\n"
+    "log line (the firmware's bn_mech_step), the trajectory written as CSV.\n"
+    "\n"
+    "  LOG                 the log file (docs/formats.md); '-' reads stdin\n"
+    "Required:\n"
+    "  --rate HZ           sample rate of the log (Hz), 0 < HZ <= 100000\n"
+    "  --lat DEG           start geodetic latitude (deg), -90 < DEG < 90\n"
+    "  --lon DEG           start longitude (deg, east positive), -180 <= DEG <= 180\n"
+    "  --height M          start ellipsoidal height (m), -20000 <= M <= 100000\n"
+    "  --attitude P,R,A    start pitch, roll, azimuth (deg; conventions.md):\n"
+    "                      -90 <= P <= 90, -180 <= R <= 180, 0 <= A < 360\n"
+    "Options:\n"
+    "  --time-column       each line starts with t_s (s), the END of its interval;\n"
+    "                      times must increase; a gap > 1.5/rate is warned about\n"
+    "                      and bridged (its line's rates are taken as the average\n"
+    "                      over the whole gap)\n"
+    "  --increments        the six numbers are increments (rad, m/s per sample),\n"
+    "                      not interval-averaged rates (rad/s, m/s^2)\n"
+    "  --hold-height       hold the height at --height and the up velocity at 0\n"
+    "                      (the thesis's pipe-length aiding; keeps the unstable\n"
+    "                      vertical channel bounded)\n"
+    "  --first-order       the thesis's first-order quaternion update instead of\n"
+    "                      the exact rotation-vector update\n"
+    "  --no-coning         no two-sample coning correction\n"
+    "  --no-sculling       no two-sample sculling correction\n"
+    "  --output-rate HZ    rows per second written (Hz), 0 < HZ <= --rate, and\n"
+    "                      --rate / HZ a whole number (default: every sample);\n"
+    "                      navigation always runs at the log's rate\n"
+    "  -o FILE             write the CSV to FILE (default stdout).  FILE is\n"
+    "                      written as FILE.part and renamed when the run\n"
+    "                      succeeds, so a failed run leaves no partial FILE\n"
+    "  -h, --help          this text\n"
+    "Output: t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,\n"
+    "pitch_deg,roll_deg,azimuth_deg: one header line, the initial state at the\n"
+    "start time (0 without a time column), then one row per output epoch.\n"
+    "east/north/up: metres from the start point in its local tangent plane.\n"
+    "Exit: 0 ok, 1 bad log line, 2 bad usage or option value, 3 I/O error,\n"
+    "4 navigation failure (docs/cli.md).\n";
+
+struct options {
+  std::string log;
+  double rate_hz = 0, lat_deg = 0, lon_deg = 0, h_m = 0;
+  double pitch_deg = 0, roll_deg = 0, azimuth_deg = 0;
+  double output_rate_hz = 0;  // 0: every sample
+  bool have_rate = false, have_lat = false, have_lon = false, have_h = false, have_att = false;
+  bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
+  bool time_column = false, increments = false;
+  std::string out;  // empty or "-": stdout
+};
+
+int usage_error(const std::string &msg)
+{
+  std::fprintf(stderr, "borenav replay: %s\n%s(borenav replay --help for the options)\n",
+               msg.c_str(), kUsage);
+  return EXIT_USAGE;
+}
+
+// One numeric option value, exactly parsed and range-checked.  The range is
+// [lo, hi] with open ends where lo_open / hi_open.
+bool number_in(const std::string &opt, const std::string &text, double lo, bool lo_open,
+               double hi, bool hi_open, const char *unit, double &v, std::string &err)
+{
+  if (!parse_double(text.data(), text.data() + text.size(), v)) {
+    err = opt + ": '" + text + "' is not a finite number";
+    return false;
+  }
+  bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  if (!ok) {
+    char range[128];
+    std::snprintf(range, sizeof range, "%s%g, %g%s %s", lo_open ? "(" : "[", lo, hi,
+                  hi_open ? ")" : "]", unit);
+    err = opt + ": " + text + " is out of the valid range " + range;
+    return false;
+  }
+  return true;
+}
+
+// Returns -1 when the options are good, else the exit code (after printing).
+int parse_options(int argc, char **argv, options &o)
+{
+  std::string err;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    std::string val;
+    bool has_inline = false;
+    if (a.size() > 2 && a[0] == '-' && a[1] == '-') {
+      std::size_t eq = a.find('=');
+      if (eq != std::string::npos) {
+        val = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        has_inline = true;
+      }
+    }
+    auto value = [&](std::string &out) -> bool {
+      if (has_inline) {
+        out = val;
+        return true;
+      }
+      if (i + 1 >= argc) {
+        err = a + ": needs a value";
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    auto flag = [&](bool &f) -> bool {
+      if (has_inline) {
+        err = a + ": takes no value";
+        return false;
+      }
+      f = true;
+      return true;
+    };
+    std::string v;
+    bool ok = true;
+    if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      std::fputs(kHelp, stdout);
+      return EXIT_OK;
+    } else if (a == "--rate") {
+      ok = value(v) && number_in(a, v, 0, true, 1e5, false, "Hz", o.rate_hz, err);
+      o.have_rate = ok;
+    } else if (a == "--lat") {
+      ok = value(v) && number_in(a, v, -90, true, 90, true, "deg", o.lat_deg, err);
+      o.have_lat = ok;
+    } else if (a == "--lon") {
+      ok = value(v) && number_in(a, v, -180, false, 180, false, "deg", o.lon_deg, err);
+      o.have_lon = ok;
+    } else if (a == "--height") {
+      ok = value(v) && number_in(a, v, -2e4, false, 1e5, false, "m", o.h_m, err);
+      o.have_h = ok;
+    } else if (a == "--attitude") {
+      ok = value(v);
+      if (ok) {
+        std::vector<std::string> parts;
+        std::size_t s = 0;
+        for (;;) {
+          std::size_t c = v.find(',', s);
+          parts.push_back(v.substr(s, c == std::string::npos ? std::string::npos : c - s));
+          if (c == std::string::npos) break;
+          s = c + 1;
+        }
+        if (parts.size() != 3) {
+          err = "--attitude: '" + v + "' is not PITCH,ROLL,AZIMUTH (three numbers in deg)";
+          ok = false;
+        } else {
+          ok = number_in("--attitude pitch", parts[0], -90, false, 90, false, "deg",
+                         o.pitch_deg, err) &&
+               number_in("--attitude roll", parts[1], -180, false, 180, false, "deg",
+                         o.roll_deg, err) &&
+               number_in("--attitude azimuth", parts[2], 0, false, 360, true, "deg",
+                         o.azimuth_deg, err);
+        }
+      }
+      o.have_att = ok;
+    } else if (a == "--output-rate") {
+      ok = value(v) && number_in(a, v, 0, true, 1e5, false, "Hz", o.output_rate_hz, err);
+    } else if (a == "-o" || a == "--output") {
+      ok = value(o.out);
+      if (ok && o.out.empty()) {
+        err = a + ": needs a file name";
+        ok = false;
+      }
+    } else if (a == "--hold-height") {
+      ok = flag(o.hold_height);
+    } else if (a == "--first-order") {
+      ok = flag(o.first_order);
+    } else if (a == "--no-coning") {
+      ok = flag(o.no_coning);
+    } else if (a == "--no-sculling") {
+      ok = flag(o.no_sculling);
+    } else if (a == "--time-column") {
+      ok = flag(o.time_column);
+    } else if (a == "--increments") {
+      ok = flag(o.increments);
+    } else if (a == "-" || a[0] != '-') {
+      if (!o.log.empty()) {
+        err = "more than one LOG given ('" + o.log + "', '" + a + "')";
+        ok = false;
+      }
+      o.log = a;
+    } else {
+      err = "unknown option '" + a + "'";
+      ok = false;
+    }
+    if (!ok) return usage_error(err);
+  }
+  if (o.log.empty()) return usage_error("no LOG given");
+  const char *missing = !o.have_rate ? "--rate"
+                        : !o.have_lat ? "--lat"
+                        : !o.have_lon ? "--lon"
+                        : !o.have_h   ? "--height"
+                        : !o.have_att ? "--attitude"
+                                      : nullptr;
+  if (missing) return usage_error(std::string(missing) + " is required");
+  if (o.output_rate_hz > 0) {
+    double ratio = o.rate_hz / o.output_rate_hz;
+    double n = std::round(ratio);
+    if (o.output_rate_hz > o.rate_hz || n < 1 || std::fabs(ratio - n) > 1e-9 * n) {
+      char m[200];
+      std::snprintf(m, sizeof m,
+                    "--output-rate: %g Hz is out of the valid range: (0, %g] Hz with %g / HZ "
+                    "a whole number",
+                    o.output_rate_hz, o.rate_hz, o.rate_hz);
+      return usage_error(m);
+    }
+  }
+  return -1;
+}
+
+const char *status_name(bn_status s)
+{
+  switch (s) {
+    case BN_OK: return "BN_OK";
+    case BN_REJECTED: return "BN_REJECTED";
+    case BN_FLAGGED: return "BN_FLAGGED";
+    case BN_E_ARG: return "BN_E_ARG";
+    case BN_E_NANINF: return "BN_E_NANINF";
+    case BN_E_SINGULAR: return "BN_E_SINGULAR";
+    case BN_E_NOT_ALIGNED: return "BN_E_NOT_ALIGNED";
+    case BN_E_RANGE: return "BN_E_RANGE";
+    case BN_E_STATE: return "BN_E_STATE";
+  }
+  return "unknown status";
+}
+
+// Trajectory CSV columns (docs/formats.md) and their decimals: lat/lon 1e-10
+// deg (11 um), metres 0.1 mm, velocity 1 um/s, angles 1e-7 deg (1.7 nrad),
+// time 1 us (a 400 Hz interval is 2500 us).  Each is finer than the double
+// mechanization's own error on the sample log (data/README.md).
+std::vector<column> trajectory_columns()
+{
+  return {{"t_s", 6},      {"lat_deg", 10}, {"lon_deg", 10},     {"h_m", 4},
+          {"east_m", 4},   {"north_m", 4},  {"up_m", 4},         {"ve_mps", 6},
+          {"vn_mps", 6},   {"vu_mps", 6},   {"pitch_deg", 7},    {"roll_deg", 7},
+          {"azimuth_deg", 7}};
+}
+
+struct row_maker {
+  const local_frame &lf;
+  long flagged = 0;  // rows with pitch within kPitchTol of +-90 deg
+  static constexpr double kPitchTol = 1e-3;  // rad: roll/azimuth not separable closer
+
+  void make(double t_s, const bn_nav_state &x, double out[13])
+  {
+    const double r2d = 180.0 / 3.14159265358979323846;
+    double lat = bn_nav_state_lat(&x) * r2d, lon = bn_nav_state_lon(&x) * r2d;
+    double h = bn_nav_state_h(&x);
+    if (lon > 180.0) lon -= 360.0;
+    if (lon <= -180.0) lon += 360.0;
+    double e, n, u;
+    lf.enu(lat, lon, h, e, n, u);
+    bn_real C[3][3], p, r, a;
+    bn_q_to_dcm(x.q_b2l, C);
+    if (bn_dcm_to_euler(C, static_cast<bn_real>(kPitchTol), &p, &r, &a) == BN_FLAGGED) ++flagged;
+    double v[13] = {t_s, lat, lon, h, e, n, u, static_cast<double>(x.v_l[0]),
+                    static_cast<double>(x.v_l[1]), static_cast<double>(x.v_l[2]),
+                    static_cast<double>(p) * r2d, static_cast<double>(r) * r2d,
+                    static_cast<double>(a) * r2d};
+    std::memcpy(out, v, sizeof v);
+  }
+};
+
+}  // namespace
+
+int cmd_replay(int argc, char **argv)
+{
+  options o;
+  int rc = parse_options(argc, argv, o);
+  if (rc >= 0) return rc;
+
+  const double d2r = 3.14159265358979323846 / 180.0;
+  bn_mech_cfg cfg = bn_mech_cfg_default();
+  cfg.coning = o.no_coning ? 0 : 1;
+  cfg.sculling = o.no_sculling ? 0 : 1;
+  cfg.first_order = o.first_order ? 1 : 0;
+  cfg.hold_height = o.hold_height ? 1 : 0;
+  cfg.hold_height_m = static_cast<bn_real>(o.h_m);
+
+  const double lat0 = o.lat_deg * d2r, lon0 = o.lon_deg * d2r;
+  bn_nav_state x0;
+  const bn_real v0[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  bn_nav_state_set(&x0, static_cast<bn_real>(lat0), static_cast<bn_real>(lon0),
+                   static_cast<bn_real>(o.h_m), v0, static_cast<bn_real>(o.pitch_deg * d2r),
+                   static_cast<bn_real>(o.roll_deg * d2r),
+                   static_cast<bn_real>(o.azimuth_deg * d2r));
+  // The position is the compensated pair (value + lo): keep the part of the
+  // start position a float cannot hold (0.4 m of latitude) in the lo terms.
+  x0.lat_lo = static_cast<bn_real>(lat0 - static_cast<double>(x0.lat_rad));
+  x0.lon_lo = static_cast<bn_real>(lon0 - static_cast<double>(x0.lon_rad));
+  x0.h_lo = static_cast<bn_real>(o.h_m - static_cast<double>(x0.h_m));
+
+  bn_mech mech;
+  bn_status st = bn_mech_init(&mech, &cfg, &x0);
+  if (st != BN_OK) {
+    std::fprintf(stderr, "borenav replay: the start state is not valid (bn_mech_init: %s)\n",
+                 status_name(st));
+    return EXIT_USAGE;
+  }
+
+  std::FILE *in = (o.log == "-") ? stdin : std::fopen(o.log.c_str(), "rb");
+  if (!in) {
+    std::fprintf(stderr, "borenav replay: cannot open '%s': %s\n", o.log.c_str(),
+                 std::strerror(errno));
+    return EXIT_IO;
+  }
+  ln200_options lo;
+  lo.rate_hz = o.rate_hz;
+  lo.time_column = o.time_column;
+  lo.increments = o.increments;
+  ln200_reader reader(in, o.log, lo);
+
+  // Read the first sample before creating the output: a log that is bad
+  // from its first line leaves no output behind.
+  ln200_record rec;
+  std::string err;
+  int got = reader.next(rec, err);
+  auto close_in = [&] {
+    if (in != stdin) std::fclose(in);
+  };
+  if (got < 0) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    close_in();
+    return EXIT_DATA;
+  }
+  if (got == 0) {
+    std::fprintf(stderr, "%s: no samples in the log\n", reader.name().c_str());
+    close_in();
+    return EXIT_DATA;
+  }
+
+  const bool to_stdout = o.out.empty() || o.out == "-";
+  const std::string part = to_stdout ? std::string() : o.out + ".part";
+  std::FILE *out = to_stdout ? stdout : std::fopen(part.c_str(), "wb");
+  if (!out) {
+    std::fprintf(stderr, "borenav replay: cannot write '%s': %s\n", part.c_str(),
+                 std::strerror(errno));
+    close_in();
+    return EXIT_IO;
+  }
+  auto fail = [&](int code) {
+    close_in();
+    if (!to_stdout) {
+      std::fclose(out);
+      std::remove(part.c_str());
+    } else {
+      std::fflush(out);
+    }
+    return code;
+  };
+
+  local_frame lf(o.lat_deg, o.lon_deg, o.h_m);
+  row_maker rows{lf};
+  table_writer w(out, trajectory_columns());
+  w.header();
+  double row[13];
+  rows.make(reader.t_start(), mech.x, row);
+  w.row(row);
+
+  const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
+  long k = 0, n_rows = 1;
+  const int kMaxGapWarnings = 5;
+  while (got > 0) {
+    if (rec.gap && reader.gaps() <= kMaxGapWarnings)
+      std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
+                   reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
+    st = bn_mech_step(&mech, &rec.s);
+    if (st < 0) {
+      std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_mech_step: %s)\n",
+                   reader.name().c_str(), rec.line_no, rec.t_s, status_name(st));
+      return fail(EXIT_NAV);
+    }
+    ++k;
+    if (k % every == 0) {
+      rows.make(rec.t_s, mech.x, row);
+      w.row(row);
+      ++n_rows;
+    }
+    got = reader.next(rec, err);
+  }
+  if (got < 0) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    return fail(EXIT_DATA);
+  }
+  close_in();
+
+  if (reader.gaps() > kMaxGapWarnings)
+    std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
+                 reader.name().c_str(), reader.gaps(), kMaxGapWarnings);
+  if (rows.flagged)
+    std::fprintf(stderr,
+                 "borenav replay: warning: %ld rows have pitch within 0.06 deg of +-90 deg, "
+                 "where roll and azimuth are not separable (roll set to 0 there)\n",
+                 rows.flagged);
+  if (std::fflush(out) != 0 || std::ferror(out)) {
+    std::fprintf(stderr, "borenav replay: write error on '%s': %s\n",
+                 to_stdout ? "stdout" : part.c_str(), std::strerror(errno));
+    return to_stdout ? EXIT_IO : (std::fclose(out), std::remove(part.c_str()), EXIT_IO);
+  }
+  if (!to_stdout) {
+    if (std::fclose(out) != 0 || std::rename(part.c_str(), o.out.c_str()) != 0) {
+      std::fprintf(stderr, "borenav replay: cannot write '%s': %s\n", o.out.c_str(),
+                   std::strerror(errno));
+      std::remove(part.c_str());
+      return EXIT_IO;
+    }
+    std::fprintf(stderr, "borenav replay: %ld samples, %ld rows written to %s\n",
+                 reader.samples(), n_rows, o.out.c_str());
+  }
+  return EXIT_OK;
+}
+
+}  // namespace bn
