@@ -17,7 +17,14 @@ target_compile_options(borenav_cli PRIVATE ${BN_CXX_WARNINGS})
 install(TARGETS borenav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `cmake --workflow --preset demo` builds this target: the README's main job.
+# It replays the bundled sample log (data/README.md) with the height held and
+# one row per 10 s, and prints where the trajectory went.
+set(bn_demo_out ${PROJECT_BINARY_DIR}/demo/sample_1hz_trajectory.csv)
 add_custom_target(demo
-  COMMAND borenav_cli --version
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/demo
+  COMMAND borenav_cli replay data/sample_1hz.log --rate 1 --lat 51.0794278
+          --lon -114.132858 --height 1106.6 --attitude 2,-1.5,30 --hold-height
+          --output-rate 0.1 -o ${bn_demo_out}
+  COMMAND ${CMAKE_COMMAND} -E echo "demo: trajectory of data/sample_1hz.log (truth: data/sample_1hz_truth.csv) written to ${bn_demo_out}"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
-  COMMENT "borenav demo")
+  COMMENT "borenav demo: replay of the bundled sample log")
