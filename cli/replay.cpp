@@ -278,8 +278,9 @@ struct row_maker {
     if (lon <= -180.0) lon += 360.0;
     double e, n, u;
     lf.enu(lat, lon, h, e, n, u);
-    bn_real C[3][3], p, r, a;
-    bn_q_to_dcm(x.q_b2l, C);
+    bn_real q[4], C[3][3], p, r, a;
+    bn_nav_state_attitude(&x, q);  // reference times residual (bn_mech.h)
+    bn_q_to_dcm(q, C);
     if (bn_dcm_to_euler(C, static_cast<bn_real>(kPitchTol), &p, &r, &a) == BN_FLAGGED) ++flagged;
     double v[13] = {t_s, lat, lon, h, e, n, u, static_cast<double>(x.v_l[0]),
                     static_cast<double>(x.v_l[1]), static_cast<double>(x.v_l[2]),

@@ -1,4 +1,5 @@
 # expect.cmake: run one command and check its exit code and messages.
+# (In scripts/ so that tests/CMakeLists.txt, which includes tests/*/*.cmake, does not.)
 #   cmake -DCMD=exe -DARGS="a|b|c" [-DSTDIN=file] -DWANT_RC=n
 #         [-DERR_RE=regex] [-DOUT_RE="re1|re2"] [-DOUT_EMPTY=1]
 #         [-DNO_FILE=path] [-DPRE_CLEAN=path] -P expect.cmake
