@@ -26,5 +26,5 @@ add_custom_target(demo
           --lon -114.132858 --height 1106.6 --attitude 2,-1.5,30 --hold-height
           --output-rate 0.1 -o ${bn_demo_out}
   COMMAND ${CMAKE_COMMAND} -E echo "demo: trajectory of data/sample_1hz.log (truth: data/sample_1hz_truth.csv) written to ${bn_demo_out}"
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL VERBATIM
   COMMENT "borenav demo: replay of the bundled sample log")
