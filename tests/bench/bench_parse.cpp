@@ -3,13 +3,16 @@
 // tests/tools/gen_ln200 writes: ~18 significant digits per number).
 // The log (400 Hz, 10 min = 240000 lines) is written to a temporary file
 // first; the page cache then holds it, so the figure is parsing (plus
-// fread from cache), not disk.  Best of 5 runs.
+// fread from cache), not disk.  Best of 5 runs.  For comparison, the bare
+// number conversion of the same text held in memory, by std::from_chars
+// (what the reader uses) and by strtod (the C alternative).
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "ln200_log.h"
 
@@ -21,7 +24,7 @@ int main()
     std::perror("tmpfile");
     return 1;
   }
-  std::string line;
+  std::string line, all;
   char tmp[40];
   long bytes = 0;
   for (long k = 0; k < n; ++k) {
@@ -37,6 +40,7 @@ int main()
       line.push_back(c < 5 ? ' ' : '\n');
     }
     std::fwrite(line.data(), 1, line.size(), f);
+    all += line;
     bytes += static_cast<long>(line.size());
   }
   double best = 1e30, sum = 0.0;
@@ -61,9 +65,34 @@ int main()
     best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
   }
   std::fclose(f);
+  // bare conversion: 6 numbers per line, separated by one blank
+  double best_fc = 1e30, best_st = 1e30;
+  for (int run = 0; run < 5; ++run) {
+    const char *p = all.data(), *e = p + all.size();
+    auto t0 = std::chrono::steady_clock::now();
+    while (p < e) {
+      double v;
+      auto r = std::from_chars(p, e, v);
+      sum += v;
+      p = r.ptr + 1;
+    }
+    auto t1 = std::chrono::steady_clock::now();
+    char *q = &all[0];
+    const char *qe = q + all.size();
+    while (q < qe) {
+      sum += std::strtod(q, &q);
+      ++q;
+    }
+    auto t2 = std::chrono::steady_clock::now();
+    best_fc = std::min(best_fc, std::chrono::duration<double>(t1 - t0).count());
+    best_st = std::min(best_st, std::chrono::duration<double>(t2 - t1).count());
+  }
   std::printf("bench_parse: %ld lines, %.1f bytes/line: %.1f ns per line (best of 5), "
               "%.1f MB/s  [checksum %.6g]\n",
               n, static_cast<double>(bytes) / static_cast<double>(n), best * 1e9 / static_cast<double>(n),
               static_cast<double>(bytes) / best / 1e6, sum);
+  std::printf("bench_parse: bare conversion of the same 6 numbers per line in memory: "
+              "std::from_chars %.1f ns per line, strtod %.1f ns per line\n",
+              best_fc * 1e9 / static_cast<double>(n), best_st * 1e9 / static_cast<double>(n));
   return 0;
 }
