@@ -1,6 +1,7 @@
 # CLI tests of `borenav replay` (label cli), plus the links of the log
 # reader's unit test and parse benchmark to bn_host.
 target_link_libraries(test_ln200_log PRIVATE bn_host)
+target_link_libraries(test_local_frame PRIVATE bn_host)
 # bench_parse is defined after the area .cmake files are read (tests/CMakeLists.txt),
 # so its link to bn_host is deferred to the end of the directory.
 cmake_language(DEFER CALL target_link_libraries bench_parse PRIVATE bn_host)
