@@ -27,20 +27,14 @@ static void bn_two_sum_add(bn_real *hi, bn_real *lo, bn_real d)
   *hi = t;
 }
 
-/* log(exp(a) exp(b)) for rotation vectors, to second order (Baker-Campbell-
- * Hausdorff): a + b + 1/2 a x b + 1/12 (a x (a x b) + b x (b x a)); the
- * first neglected term is of order |a|^2 |b|^2 / 24. */
-static void bn_bch2(const bn_real a[3], const bn_real b[3], bn_real out[3])
+/* the unit quaternion [sqrt(1 - |e|^2), e] of a residual's vector part */
+static void bn_q_from_vec(const bn_real e[3], bn_real r[4])
 {
-  bn_real ab[3], t[3], r[3];
-  bn_v3_cross(a, b, ab);
-  bn_v3_add(a, b, r);
-  bn_v3_axpy(r, BN_R(0.5), ab, r);
-  bn_v3_cross(a, ab, t);                 /* a x (a x b) */
-  bn_v3_axpy(r, BN_R(1.0) / BN_R(12.0), t, r);
-  bn_v3_cross(b, ab, t);                 /* b x (a x b) = -b x (b x a) */
-  bn_v3_axpy(r, -BN_R(1.0) / BN_R(12.0), t, r);
-  bn_v3_copy(out, r);
+  bn_real s2 = BN_R(1.0) - bn_v3_dot(e, e);
+  r[0] = bn_sqrt(s2 > BN_R(0.0) ? s2 : BN_R(0.0));
+  r[1] = e[0];
+  r[2] = e[1];
+  r[3] = e[2];
 }
 
 static int bn_v3_finite(const bn_real v[3])
@@ -54,14 +48,14 @@ static int bn_state_finite(const bn_nav_state *x)
    * are far from overflow (|lat|, |lon| < 4, |h| and |v| << 1e30). */
   bn_real s = x->lat_rad + x->lon_rad + x->h_m + x->lat_lo + x->lon_lo + x->h_lo + x->v_l[0] +
               x->v_l[1] + x->v_l[2] + x->q_b2l[0] + x->q_b2l[1] + x->q_b2l[2] + x->q_b2l[3] +
-              x->rv_lo[0] + x->rv_lo[1] + x->rv_lo[2];
+              x->q_lo[0] + x->q_lo[1] + x->q_lo[2];
   return bn_isfinite(s);
 }
 
 void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4])
 {
   bn_real dq[4];
-  bn_q_from_rotvec(x->rv_lo, dq);
+  bn_q_from_vec(x->q_lo, dq);
   bn_q_mul(x->q_b2l, dq, q_b2l);
   (void)bn_q_normalize(q_b2l);
 }
@@ -69,7 +63,7 @@ void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4])
 void bn_nav_state_fold(bn_nav_state *x)
 {
   bn_nav_state_attitude(x, x->q_b2l);
-  bn_v3_set(x->rv_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  bn_v3_set(x->q_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
 }
 
 void bn_nav_state_set(bn_nav_state *x, bn_real lat_rad, bn_real lon_rad, bn_real h_m,
@@ -84,7 +78,7 @@ void bn_nav_state_set(bn_nav_state *x, bn_real lat_rad, bn_real lon_rad, bn_real
   bn_v3_copy(x->v_l, v_l);
   bn_euler_to_dcm(pitch_rad, roll_rad, azimuth_rad, C);
   bn_dcm_to_q((const bn_real(*)[3])C, x->q_b2l);
-  bn_v3_set(x->rv_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  bn_v3_set(x->q_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
 }
 
 /* value = hi + lo with hi = (bn_real)v.  The volatile is a workaround, not
@@ -265,7 +259,7 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
     x.q_b2l[1] += dq[1];
     x.q_b2l[2] += dq[2];
     x.q_b2l[3] += dq[3];
-    bn_v3_set(x.rv_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+    bn_v3_set(x.q_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   } else {
     bn_real phi[3], qb[4], ql[4];
     bn_v3_copy(phi, s->dtheta_b);
@@ -273,27 +267,33 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
       bn_v3_cross(m->dtheta_prev, s->dtheta_b, t1);
       bn_v3_axpy(phi, BN_R(1.0) / BN_R(12.0), t1, phi);
     }
-    if (bn_v3_norm(phi) < BN_MECH_FOLD_RAD) {
-      /* Slow rotation: accumulate the step's net body rotation
-       * rho = log(exp(-C_l2b zeta) exp(phi)) into the small residual rv_lo
-       * (exp(-zeta) q = q exp(-C_l2b zeta) exactly), and fold it into q only
-       * when it exceeds BN_MECH_FOLD_RAD.  In float a 400 Hz step turns q
-       * by ~1e-7 rad, close to q's resolution (6e-8): applied to q directly,
-       * the same rounding every step drifted a resting attitude by 1.8e-3
-       * rad in an hour.  The residual carries it at full relative precision. */
-      bn_real a[3], rho[3];
+    {
+      /* The step's body rotation, with the local frame's turn moved to the
+       * body side (exp(-zeta) q = q exp(-C_l2b zeta) exactly), is composed
+       * into the residual r = [sqrt(1 - |e|^2), e] as unit quaternions --
+       * r = r exp(-C_l2b zeta) exp(phi) -- and r is folded into q_b2l when
+       * |e| exceeds BN_MECH_FOLD (and at every step of a fast rotation).
+       * Composition is exact; the point is precision: in float a 400 Hz
+       * step turns q by ~1e-7 rad, near the 6e-8 resolution of a unit
+       * quaternion, and applied to q directly the same rounding repeated
+       * every step drifted a resting attitude by 1.8e-3 rad in an hour.  The
+       * residual's vector part holds the small rotation at full relative
+       * precision. */
+      bn_real a[3], qa[4], r[4];
       bn_m3_tmulv((const bn_real(*)[3])C, zeta, a);
       bn_v3_scale(a, -BN_R(1.0), a);
-      bn_bch2(a, phi, rho);
-      bn_bch2(x.rv_lo, rho, x.rv_lo);
-      if (bn_v3_norm(x.rv_lo) >= BN_MECH_FOLD_RAD) bn_nav_state_fold(&x);
-    } else {
+      bn_q_from_rotvec(a, qa);
       bn_q_from_rotvec(phi, qb);
-      bn_v3_scale(zeta, -BN_R(1.0), t1);
-      bn_q_from_rotvec(t1, ql);
-      bn_q_mul(q_full, qb, x.q_b2l);
-      bn_q_mul(ql, x.q_b2l, x.q_b2l);
-      bn_v3_set(x.rv_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+      bn_q_mul(qa, qb, ql);
+      bn_q_from_vec(x.q_lo, r);
+      bn_q_mul(r, ql, r);
+      if (r[0] < BN_R(0.0)) { /* same rotation, the scalar kept positive */
+        r[1] = -r[1];
+        r[2] = -r[2];
+        r[3] = -r[3];
+      }
+      bn_v3_copy(x.q_lo, r + 1);
+      if (bn_v3_norm(x.q_lo) >= BN_MECH_FOLD) bn_nav_state_fold(&x);
     }
   }
   if (bn_q_normalize(x.q_b2l) != BN_OK) return BN_E_STATE;

@@ -18,11 +18,11 @@
  *    phi_k = dtheta_k + (1/12) dtheta_{k-1} x dtheta_k   (two-sample coning),
  *    zeta_k = (w_ie_l + w_el_l)(t_{k-1/2}) dt,
  *    q_b2l(k) = exp(-zeta_k) * q_b2l(k-1) * exp(phi_k),
- *    exp() the rotation-vector exponential of bn_q_from_rotvec().  For
- *    |phi_k| < BN_MECH_FOLD_RAD the same update is accumulated in the body-
- *    frame residual: rho = log(exp(-C_l2b zeta) exp(phi)) and
- *    rv_lo = log(exp(rv_lo) exp(rho)), both by second-order BCH
- *    (a + b + a x b/2 + (a x (a x b) + b x (b x a))/12).
+ *    exp() the rotation-vector exponential of bn_q_from_rotvec().  It is
+ *    evaluated as q_b2l(k) = q_b2l(k-1) * r with the residual
+ *    r = r * exp(-C_l2b zeta) * exp(phi) (exact: exp(-zeta) q =
+ *    q exp(-C_l2b zeta)), r folded into q_b2l when its vector part exceeds
+ *    BN_MECH_FOLD; this keeps small rotations at full precision in float.
  *    The thesis's first-order form (cfg.first_order) instead integrates
  *    w_lb_b = dtheta/dt - C_l2b (w_ie_l + w_el_l):
  *    q += 0.5 q * [0, w_lb_b dt], then normalises.
@@ -77,16 +77,18 @@ typedef struct {
   bn_real lat_lo, lon_lo, h_lo;  /**< compensation terms (same units) */
   bn_real v_l[3];                /**< velocity ENU (m/s) */
   bn_real q_b2l[4];              /**< attitude reference, scalar first */
-  /** attitude residual: the attitude is q_b2l * exp(rv_lo), a small body-
-   *  frame rotation vector (rad, |rv_lo| < BN_MECH_FOLD_RAD) that carries slow
-   *  rotation at full precision; read the attitude with
-   *  bn_nav_state_attitude() */
-  bn_real rv_lo[3];
+  /** attitude residual: the vector part e of a unit quaternion
+   *  r = [sqrt(1 - |e|^2), e]; the attitude is q_b2l * r.  It carries the
+   *  rotation since the last fold at full relative precision; read the
+   *  attitude with bn_nav_state_attitude() */
+  bn_real q_lo[3];
 } bn_nav_state;
 
-/** Residual rotation above which it is folded into q_b2l (rad); per-sample
- *  rotations above it are applied to q_b2l directly. */
-#define BN_MECH_FOLD_RAD BN_R(1e-4)
+/** |e| above which the residual is folded into q_b2l: 0.01, a rotation of
+ *  0.02 rad.  Chosen near sqrt(2 rho) for rho = 1.7e-4 rad per step (1 deg/s
+ *  at 100 Hz), which balances the rounding of the residual (relative to |e|)
+ *  against the rounding of each fold (docs/mechanization.md). */
+#define BN_MECH_FOLD BN_R(0.01)
 
 /** A mechanization instance; all state is here (caller-owned). */
 typedef struct {
@@ -124,11 +126,11 @@ void bn_nav_state_set(bn_nav_state *x, bn_real lat_rad, bn_real lon_rad, bn_real
                       const bn_real v_l[3], bn_real pitch_rad, bn_real roll_rad,
                       bn_real azimuth_rad);
 
-/** The full attitude q_b2l * exp(rv_lo), normalised (may alias x->q_b2l
+/** The full attitude q_b2l * [sqrt(1 - |q_lo|^2), q_lo], normalised (may alias x->q_b2l
  *  only through bn_nav_state_fold). */
 void bn_nav_state_attitude(const bn_nav_state *x, bn_real q_b2l[4]);
 
-/** Fold the attitude residual into q_b2l (rv_lo becomes 0); call it before
+/** Fold the attitude residual into q_b2l (q_lo becomes 0); call it before
  *  correcting q_b2l from outside (an aiding filter). */
 void bn_nav_state_fold(bn_nav_state *x);
 

@@ -102,7 +102,7 @@ static void stationary(double rate_hz, double T)
   snprintf(label, sizeof label, "stationary %g Hz %g s: attitude err rad", rate_hz, T);
   /* float: the attitude follows the float position error through the
    * transport rate: up to 3 m / R = 5e-7 rad (measured 3.9e-7 at 400 Hz,
-   * 1.1e-8 at 1 Hz); the residual rv_lo keeps the per-step rounding of the
+   * 1.1e-8 at 1 Hz); the residual q_lo keeps the per-step rounding of the
    * quaternion out (without it: 1.8e-3 rad).  2e-6 bounds it. */
   check_near(label, att_err(&m, pitch, roll, azi), 0.0, BN_REAL_IS_FLOAT ? 2e-6 : 1e-6, 0.0);
 }
