@@ -13,83 +13,8 @@
 #include <vector>
 
 #include "commands.h"
-#include "table_io.h"
-
-#if __has_include("ln200_log.h")
 #include "ln200_log.h"
-#else
-// Until the replay branch's LN-200 reader (cli/ln200_log.h) is on main: the
-// subset of its API this command uses, same behaviour on good logs (six
-// numbers per line after an optional t_s; '#' and blank lines skipped).
-// Removed when ln200_log.h arrives.
-#include <string>
-namespace bn {
-struct ln200_options {
-  double rate_hz = 0.0;
-  bool time_column = false;
-  bool increments = false;
-};
-struct ln200_record {
-  double t_s = 0.0, dt_s = 0.0, raw[6] = {};
-  long line_no = 0;
-  bool gap = false;
-};
-class ln200_reader {
- public:
-  ln200_reader(std::FILE *f, const std::string &name, const ln200_options &opt)
-      : f_(f), name_(name == "-" ? "stdin" : name), opt_(opt) {}
-  int next(ln200_record &r, std::string &err)
-  {
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, f_)) {
-      ++line_;
-      std::vector<double> v;
-      std::string reason;
-      const char *b = buf;
-      while (*b == ' ' || *b == '\t') ++b;
-      if (*b == '#' || *b == '\n' || *b == '\r' || *b == 0) continue;
-      std::string line(b);
-      for (char &c : line)
-        if (c == ' ' || c == '\t') c = ',';
-      std::string packed;
-      for (std::size_t i = 0; i < line.size(); ++i)
-        if (!(line[i] == ',' && (packed.empty() || packed.back() == ','))) packed += line[i];
-      while (!packed.empty() && (packed.back() == ',' || packed.back() == '\n' || packed.back() == '\r'))
-        packed.pop_back();
-      const long want = opt_.time_column ? 7 : 6;
-      if (!parse_csv_numbers(packed.data(), packed.size(), want, v, reason)) {
-        err = name_ + ":" + std::to_string(line_) + ": " + reason;
-        return -1;
-      }
-      const double dt_nom = 1.0 / opt_.rate_hz;
-      const int o = opt_.time_column ? 1 : 0;
-      r.t_s = o ? v[0] : static_cast<double>(n_ + 1) * dt_nom;
-      if (o && n_ > 0 && !(r.t_s > t_prev_)) {
-        err = name_ + ":" + std::to_string(line_) + ": time does not increase";
-        return -1;
-      }
-      r.dt_s = (o && n_ > 0) ? r.t_s - t_prev_ : dt_nom;
-      r.gap = r.dt_s > 1.5 * dt_nom;
-      if (r.gap) ++gaps_;
-      for (int k = 0; k < 6; ++k) r.raw[k] = v[static_cast<std::size_t>(k + o)];
-      r.line_no = line_;
-      t_prev_ = r.t_s;
-      ++n_;
-      return 1;
-    }
-    return 0;
-  }
-  long gaps() const { return gaps_; }
-
- private:
-  std::FILE *f_;
-  std::string name_;
-  ln200_options opt_;
-  long line_ = 0, n_ = 0, gaps_ = 0;
-  double t_prev_ = 0.0;
-};
-}  // namespace bn
-#endif
+#include "table_io.h"
 
 namespace bn {
 
