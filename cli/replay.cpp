@@ -1,6 +1,6 @@
-// replay.cpp: `borenav replay`, free-inertial navigation of an LN-200 text
-// log (docs/cli.md).  Each log line becomes one bn_sample and one
-// bn_mech_step call, exactly as firmware drives the core; rows of the
+// replay.cpp: `borenav replay`, navigation of an LN-200 text log
+// (docs/cli.md).  Each log line becomes one bn_sample and one bn_nav_step
+// call, exactly as firmware drives the core; rows of the
 // trajectory CSV (docs/formats.md) are written as the log streams by, so
 // memory does not grow with the log.
 #include <cerrno>
@@ -12,6 +12,8 @@
 
 #include "borenav/bn_math.h"
 #include "borenav/bn_mech.h"
+#include "borenav/bn_nav.h"
+#include "aiding.h"
 #include "commands.h"
 #include "ln200_log.h"
 #include "local_frame.h"
@@ -26,8 +28,9 @@ const char *const kUsage =
     "                      --attitude PITCH,ROLL,AZIMUTH [options]\n";
 
 const char *const kHelp =
-    "Free-inertial navigation of an LN-200 text log: one mechanization step per\n"
-    "log line (the firmware's bn_mech_step), the trajectory written as CSV.\n"
+    "Navigation of an LN-200 text log: one step of the firmware's per-sample\n"
+    "path (bn_nav_step) per log line, the trajectory written as CSV.  Free-\n"
+    "inertial unless aiding is asked for (--zupt, --height-aid).\n"
     "\n"
     "  LOG                 the log file (docs/formats.md); '-' reads stdin\n"
     "Required:\n"
@@ -51,6 +54,22 @@ const char *const kHelp =
     "                      the exact rotation-vector update\n"
     "  --no-coning         no two-sample coning correction\n"
     "  --no-sculling       no two-sample sculling correction\n"
+    "Aided navigation (the error-state Kalman filter, docs/filter.md); the filter\n"
+    "runs when --zupt is not off or --height-aid is given:\n"
+    "  --imu ln200         the filter's noise model (IMU specification; default\n"
+    "                      ln200: ARW 0.07 deg/sqrt(h), VRW 0.07 m/s/sqrt(h),\n"
+    "                      gyro bias 1 deg/h, accel bias 300 ug)\n"
+    "  --zupt auto|FILE|off  zero-velocity (and zero-rate) updates while the tool\n"
+    "                      is stationary: auto = the detector decides from the\n"
+    "                      IMU; FILE = a schedule CSV t_start_s,t_end_s of known\n"
+    "                      stationary intervals (stationary inside, moving\n"
+    "                      outside); off (default) = none\n"
+    "  --zupt-sigma MPS    ZUPT pseudo-measurement sigma (m/s), default 0.001\n"
+    "  --height-aid H|FILE height aiding at every prediction (10 Hz): a constant\n"
+    "                      ellipsoidal height H (m), or a CSV t_s,h_m\n"
+    "                      interpolated linearly (the pipe tally)\n"
+    "  --height-sigma M    height aid sigma (m), default 0.05\n"
+    "  --predict-rate HZ   filter prediction rate (Hz), default 10\n"
     "  --output-rate HZ    rows per second written (Hz), 0 < HZ <= --rate, and\n"
     "                      --rate / HZ a whole number (default: every sample);\n"
     "                      navigation always runs at the log's rate\n"
@@ -62,6 +81,11 @@ const char *const kHelp =
     "pitch_deg,roll_deg,azimuth_deg: one header line, the initial state at the\n"
     "start time (0 without a time column), then one row per output epoch.\n"
     "east/north/up: metres from the start point in its local tangent plane.\n"
+    "With the filter, more columns follow: sigma_e_m,sigma_n_m,sigma_u_m,\n"
+    "sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,\n"
+    "sigma_azimuth_deg (1-sigma from the filter covariance), stationary (0/1),\n"
+    "zupt_ratio,zaru_ratio,height_ratio (the largest normalised test ratio of\n"
+    "the last update of each kind; > 1 was rejected by its gate).\n"
     "Exit: 0 ok, 1 bad log line, 2 bad usage or option value, 3 I/O error,\n"
     "4 navigation failure (docs/cli.md).\n";
 
@@ -74,6 +98,12 @@ struct options {
   bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
   bool time_column = false, increments = false;
   std::string out;  // empty or "-": stdout
+  // aided navigation
+  std::string imu = "ln200";
+  std::string zupt = "off";        // auto | FILE | off
+  std::string height_aid;          // "" | number | FILE
+  double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
+  bool filter() const { return zupt != "off" || !height_aid.empty(); }
 };
 
 int usage_error(const std::string &msg)
@@ -181,6 +211,23 @@ int parse_options(int argc, char **argv, options &o)
         }
       }
       o.have_att = ok;
+    } else if (a == "--imu") {
+      ok = value(o.imu);
+      if (ok && o.imu != "ln200") {
+        err = "--imu: '" + o.imu + "': the valid values are ln200 (IMU specification files "
+              "come with the simulator's error model)";
+        ok = false;
+      }
+    } else if (a == "--zupt") {
+      ok = value(o.zupt) && !o.zupt.empty();
+    } else if (a == "--zupt-sigma") {
+      ok = value(v) && number_in(a, v, 0, true, 10, false, "m/s", o.zupt_sigma, err);
+    } else if (a == "--height-aid") {
+      ok = value(o.height_aid) && !o.height_aid.empty();
+    } else if (a == "--height-sigma") {
+      ok = value(v) && number_in(a, v, 0, true, 1e4, false, "m", o.height_sigma, err);
+    } else if (a == "--predict-rate") {
+      ok = value(v) && number_in(a, v, 0, true, 1e5, false, "Hz", o.predict_hz, err);
     } else if (a == "--output-rate") {
       ok = value(v) && number_in(a, v, 0, true, 1e5, false, "Hz", o.output_rate_hz, err);
     } else if (a == "-o" || a == "--output") {
@@ -221,6 +268,8 @@ int parse_options(int argc, char **argv, options &o)
                         : !o.have_att ? "--attitude"
                                       : nullptr;
   if (missing) return usage_error(std::string(missing) + " is required");
+  if (o.hold_height && !o.height_aid.empty())
+    return usage_error("--hold-height and --height-aid both fix the height: give one");
   if (o.output_rate_hz > 0) {
     double ratio = o.rate_hz / o.output_rate_hz;
     double n = std::round(ratio);
@@ -264,29 +313,59 @@ std::vector<column> trajectory_columns()
           {"azimuth_deg", 7}};
 }
 
+std::vector<column> filter_columns()
+{
+  return {{"sigma_e_m", 4},        {"sigma_n_m", 4},        {"sigma_u_m", 4},
+          {"sigma_ve_mps", 6},     {"sigma_vn_mps", 6},     {"sigma_vu_mps", 6},
+          {"sigma_tilt_e_deg", 7}, {"sigma_tilt_n_deg", 7}, {"sigma_azimuth_deg", 7},
+          {"stationary", 0},       {"zupt_ratio", 4},       {"zaru_ratio", 4},
+          {"height_ratio", 4}};
+}
+
+constexpr int kBaseCols = 13, kFilterCols = 13, kMaxCols = kBaseCols + kFilterCols;
+
+double max_ratio(const bn_ekf_innov *inf, int n)
+{
+  double m = 0.0;
+  for (int i = 0; i < n; ++i) m = std::fmax(m, static_cast<double>(inf[i].test_ratio));
+  return m;
+}
+
 struct row_maker {
   const local_frame &lf;
   long flagged = 0;  // rows with pitch within kPitchTol of +-90 deg
   static constexpr double kPitchTol = 1e-3;  // rad: roll/azimuth not separable closer
 
-  void make(double t_s, const bn_nav_state &x, double out[13])
+  void make(double t_s, const bn_nav &nav, bool filter, double out[kMaxCols])
   {
     const double r2d = 180.0 / 3.14159265358979323846;
-    double lat = bn_nav_state_lat(&x) * r2d, lon = bn_nav_state_lon(&x) * r2d;
-    double h = bn_nav_state_h(&x);
+    bn_nav_solution sol;
+    bn_nav_get_solution(&nav, &sol);
+    double lat = sol.lat_rad * r2d, lon = sol.lon_rad * r2d;
+    double h = sol.h_m;
     if (lon > 180.0) lon -= 360.0;
     if (lon <= -180.0) lon += 360.0;
     double e, n, u;
     lf.enu(lat, lon, h, e, n, u);
-    bn_real q[4], C[3][3], p, r, a;
-    bn_nav_state_attitude(&x, q);  // reference times residual (bn_mech.h)
-    bn_q_to_dcm(q, C);
+    bn_real C[3][3], p, r, a;
+    bn_q_to_dcm(sol.q_b2l, C);  // reference times residual (bn_mech.h)
     if (bn_dcm_to_euler(C, static_cast<bn_real>(kPitchTol), &p, &r, &a) == BN_FLAGGED) ++flagged;
-    double v[13] = {t_s, lat, lon, h, e, n, u, static_cast<double>(x.v_l[0]),
-                    static_cast<double>(x.v_l[1]), static_cast<double>(x.v_l[2]),
-                    static_cast<double>(p) * r2d, static_cast<double>(r) * r2d,
-                    static_cast<double>(a) * r2d};
+    double v[kBaseCols] = {t_s, lat, lon, h, e, n, u, static_cast<double>(sol.v_l[0]),
+                           static_cast<double>(sol.v_l[1]), static_cast<double>(sol.v_l[2]),
+                           static_cast<double>(p) * r2d, static_cast<double>(r) * r2d,
+                           static_cast<double>(a) * r2d};
     std::memcpy(out, v, sizeof v);
+    if (!filter) return;
+    double *f = out + kBaseCols;
+    for (int i = 0; i < 3; ++i) {
+      f[i] = static_cast<double>(sol.sigma_pos_m[i]);
+      f[3 + i] = static_cast<double>(sol.sigma_vel_mps[i]);
+      f[6 + i] = static_cast<double>(sol.sigma_att_rad[i]) * r2d;
+    }
+    f[9] = (sol.flags & BN_NAV_STATIONARY) ? 1.0 : 0.0;
+    f[10] = max_ratio(nav.last_zupt, 3);
+    f[11] = max_ratio(nav.last_zaru, 3);
+    f[12] = max_ratio(&nav.last_height, 1);
   }
 };
 
@@ -315,14 +394,36 @@ int cmd_replay(int argc, char **argv)
                    static_cast<bn_real>(o.azimuth_deg * d2r));
   // The position is the compensated pair (value + lo): keep the part of the
   // start position a float cannot hold (0.4 m of latitude) in the lo terms.
-  x0.lat_lo = static_cast<bn_real>(lat0 - static_cast<double>(x0.lat_rad));
-  x0.lon_lo = static_cast<bn_real>(lon0 - static_cast<double>(x0.lon_rad));
-  x0.h_lo = static_cast<bn_real>(o.h_m - static_cast<double>(x0.h_m));
+  bn_nav_state_set_position(&x0, lat0, lon0, o.h_m);
 
-  bn_mech mech;
-  bn_status st = bn_mech_init(&mech, &cfg, &x0);
+  bn_nav_cfg ncfg = bn_nav_cfg_default(static_cast<bn_real>(o.rate_hz));
+  ncfg.mech = cfg;
+  ncfg.filter = o.filter() ? 1 : 0;
+  ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;
+  ncfg.zupt_sigma_mps = static_cast<bn_real>(o.zupt_sigma);
+  ncfg.zupt.g_mps2 = bn_earth_gravity(&cfg.earth, static_cast<bn_real>(lat0),
+                                      static_cast<bn_real>(o.h_m));
+  {
+    long pn = std::lround(o.rate_hz / o.predict_hz);
+    ncfg.predict_n = static_cast<uint16_t>(pn < 1 ? 1 : (pn > 65535 ? 65535 : pn));
+  }
+  stationary_schedule schedule;
+  const bool use_schedule = o.zupt != "off" && o.zupt != "auto";
+  height_profile height;
+  std::string aid_err;
+  if (use_schedule && !schedule.load(o.zupt, aid_err)) {
+    std::fprintf(stderr, "%s\n", aid_err.c_str());
+    return EXIT_DATA;
+  }
+  if (!o.height_aid.empty() && !height.load(o.height_aid, aid_err)) {
+    std::fprintf(stderr, "%s\n", aid_err.c_str());
+    return EXIT_DATA;
+  }
+
+  bn_nav nav;
+  bn_status st = bn_nav_init(&nav, &ncfg, &x0);
   if (st != BN_OK) {
-    std::fprintf(stderr, "borenav replay: the start state is not valid (bn_mech_init: %s)\n",
+    std::fprintf(stderr, "borenav replay: the start state is not valid (bn_nav_init: %s)\n",
                  status_name(st));
     return EXIT_USAGE;
   }
@@ -380,10 +481,15 @@ int cmd_replay(int argc, char **argv)
 
   local_frame lf(o.lat_deg, o.lon_deg, o.h_m);
   row_maker rows{lf};
-  table_writer w(out, trajectory_columns());
+  std::vector<column> cols = trajectory_columns();
+  if (o.filter()) {
+    std::vector<column> fc = filter_columns();
+    cols.insert(cols.end(), fc.begin(), fc.end());
+  }
+  table_writer w(out, cols);
   w.header();
-  double row[13];
-  rows.make(reader.t_start(), mech.x, row);
+  double row[kMaxCols];
+  rows.make(reader.t_start(), nav, o.filter(), row);
   w.row(row);
 
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
@@ -393,15 +499,31 @@ int cmd_replay(int argc, char **argv)
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
       std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
-    st = bn_mech_step(&mech, &rec.s);
+    if (use_schedule) {
+      double t_mid = rec.t_s - 0.5 * rec.dt_s;
+      bn_nav_force_stationary(&nav, schedule.stationary(t_mid) ? BN_ZUPT_FORCE_STATIONARY
+                                                               : BN_ZUPT_FORCE_MOVING);
+    }
+    st = bn_nav_step(&nav, &rec.s);
     if (st < 0) {
-      std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_mech_step: %s)\n",
+      std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_nav_step: %s)\n",
                    reader.name().c_str(), rec.line_no, rec.t_s, status_name(st));
       return fail(EXIT_NAV);
     }
+    if (ncfg.filter && nav.since_predict == 0 && !o.height_aid.empty()) {
+      double h_aid;
+      if (height.at(rec.t_s, h_aid)) {
+        bn_status hs = bn_nav_aid_height(&nav, h_aid, static_cast<bn_real>(o.height_sigma));
+        if (hs < 0) {
+          std::fprintf(stderr, "%s:%ld: height update failed at t_s = %.6f (%s)\n",
+                       reader.name().c_str(), rec.line_no, rec.t_s, status_name(hs));
+          return fail(EXIT_NAV);
+        }
+      }
+    }
     ++k;
     if (k % every == 0) {
-      rows.make(rec.t_s, mech.x, row);
+      rows.make(rec.t_s, nav, o.filter(), row);
       w.row(row);
       ++n_rows;
     }
@@ -436,6 +558,13 @@ int cmd_replay(int argc, char **argv)
     std::fprintf(stderr, "borenav replay: %ld samples, %ld rows written to %s\n",
                  reader.samples(), n_rows, o.out.c_str());
   }
+  if (o.filter())
+    std::fprintf(stderr,
+                 "borenav replay: filter: %u predictions, %u ZUPT epochs, %u ZARU, %u height "
+                 "updates, %u scalar updates rejected by their gate\n",
+                 static_cast<unsigned>(nav.ekf.n_predict), static_cast<unsigned>(nav.n_zupt),
+                 static_cast<unsigned>(nav.n_zaru), static_cast<unsigned>(nav.n_height),
+                 static_cast<unsigned>(nav.ekf.n_reject));
   return EXIT_OK;
 }
 

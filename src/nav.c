@@ -20,6 +20,15 @@ bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
   return c;
 }
 
+static const bn_ekf_innov bn_innov_none = {BN_R(0.0), BN_R(0.0), BN_R(0.0), BN_OK};
+
+static void bn_nav_clear_innov(bn_nav *n)
+{
+  n->last_zupt[0] = n->last_zupt[1] = n->last_zupt[2] = bn_innov_none;
+  n->last_zaru[0] = n->last_zaru[1] = n->last_zaru[2] = bn_innov_none;
+  n->last_height = bn_innov_none;
+}
+
 bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
 {
   bn_status st;
@@ -39,6 +48,7 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   n->w_T = BN_R(0.0);
   n->flags = 0;
+  bn_nav_clear_innov(n);
   n->n_samples = n->n_zupt = n->n_zaru = n->n_height = n->n_rejected = 0;
   return BN_OK;
 }
@@ -90,6 +100,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
   /* 5. prediction, stationary updates, feedback */
   if (n->cfg.filter && ++n->since_predict >= n->cfg.predict_n) {
     n->since_predict = 0;
+    bn_nav_clear_innov(n); /* the last_* records describe this epoch only */
     st = bn_ekf_predict(&n->ekf, &n->mech.x, E);
     if (st < 0) return st;
     if (n->cfg.zupt_on && n->zupt.stationary) {

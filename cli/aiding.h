@@ -1,0 +1,45 @@
+// aiding.h: external aiding inputs of `borenav replay` (docs/formats.md):
+// a stationary schedule (CSV t_start_s,t_end_s) and a height profile (a
+// constant, or CSV t_s,h_m interpolated linearly).
+#ifndef BN_CLI_AIDING_H
+#define BN_CLI_AIDING_H
+
+#include <string>
+#include <vector>
+
+namespace bn {
+
+// Known stationary intervals [t_start, t_end], sorted and not overlapping.
+class stationary_schedule {
+ public:
+  // false with err = "file:line: reason" for a bad file (unsorted,
+  // overlapping, t_end <= t_start, missing columns)
+  bool load(const std::string &path, std::string &err);
+  // true when t lies in an interval; queries must not go back in time
+  bool stationary(double t_s);
+  std::size_t size() const { return iv_.size(); }
+
+ private:
+  std::vector<std::pair<double, double>> iv_;
+  std::size_t cur_ = 0;
+};
+
+// Height as a function of time: a constant, or a table interpolated
+// linearly between its rows (no value outside the table's time span).
+class height_profile {
+ public:
+  // text is a number (a constant height, m) or a file name
+  bool load(const std::string &text, std::string &err);
+  // false outside the table
+  bool at(double t_s, double &h_m);
+  bool constant() const { return constant_; }
+
+ private:
+  bool constant_ = false;
+  double h_const_ = 0.0;
+  std::vector<double> t_, h_;
+  std::size_t cur_ = 0;
+};
+
+}  // namespace bn
+#endif

@@ -1,0 +1,45 @@
+# CLI tests of the aided replay (label cli): option refusals, bad aiding
+# files with file:line, and the filter's output columns.  The filter's
+# accuracy is tested against simulator truth in tests/accuracy.
+set(bn_aid_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_aided)
+file(MAKE_DIRECTORY ${bn_aid_dir})
+file(WRITE ${bn_aid_dir}/overlap.csv "t_start_s,t_end_s\n0,100\n90,200\n")
+file(WRITE ${bn_aid_dir}/reversed.csv "t_start_s,t_end_s\n# a comment\n50,40\n")
+file(WRITE ${bn_aid_dir}/nocols.csv "start,end\n0,100\n")
+file(WRITE ${bn_aid_dir}/sched.csv "t_start_s,t_end_s\n0,600\n")
+file(WRITE ${bn_aid_dir}/height_back.csv "t_s,h_m\n0,1106.6\n10,1106.6\n5,1106.6\n")
+
+bn_replay_expect(aided_hold_and_aid 2 "--hold-height and --height-aid both fix the height"
+                 "${bn_sample_log}|${bn_start}|--hold-height|--height-aid|1106.6")
+bn_replay_expect(aided_imu_unknown 2 "--imu: 'ln300': the valid values are ln200"
+                 "${bn_sample_log}|${bn_start}|--zupt|auto|--imu|ln300")
+bn_replay_expect(aided_zupt_sigma 2 "--zupt-sigma: -1 is out of the valid range \\(0, 10\\] m/s"
+                 "${bn_sample_log}|${bn_start}|--zupt|auto|--zupt-sigma|-1")
+bn_replay_expect(aided_schedule_overlap 1 "overlap\\.csv:3: intervals must be sorted and must not overlap"
+                 "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/overlap.csv")
+bn_replay_expect(aided_schedule_reversed 1 "reversed\\.csv:3: t_end_s must be after t_start_s"
+                 "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/reversed.csv")
+bn_replay_expect(aided_schedule_columns 1 "nocols\\.csv:1: needs the columns t_start_s,t_end_s"
+                 "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/nocols.csv")
+bn_replay_expect(aided_schedule_missing 1 "no_such\\.csv:0: cannot open"
+                 "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/no_such.csv")
+bn_replay_expect(aided_height_backwards 1 "height_back\\.csv:4: t_s must increase"
+                 "${bn_sample_log}|${bn_start}|--height-aid|${bn_aid_dir}/height_back.csv")
+
+# the filter's columns follow the trajectory's, and the summary accounts for its updates
+add_test(NAME cli.replay.aided_columns
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_sample_log}|${bn_start}|--zupt|auto|--height-aid|1106.6|--output-rate|0.01"
+                 -DWANT_RC=0
+                 "-DOUT_RE=^t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,pitch_deg,roll_deg,azimuth_deg,sigma_e_m,sigma_n_m,sigma_u_m,sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,sigma_azimuth_deg,stationary,zupt_ratio,zaru_ratio,height_ratio\n"
+                 "-DERR_RE=filter: 1500 predictions, [0-9]+ ZUPT epochs, [0-9]+ ZARU, 1500 height updates"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/expect.cmake)
+set_tests_properties(cli.replay.aided_columns PROPERTIES LABELS cli)
+# a schedule forces the decision: the first 600 s are stationary (the sample
+# log's rest), so ZUPTs happen there at every 1 Hz prediction: 600 of them
+add_test(NAME cli.replay.aided_schedule
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/sched.csv|--output-rate|0.01"
+                 -DWANT_RC=0 "-DERR_RE=filter: 1500 predictions, 600 ZUPT epochs"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/expect.cmake)
+set_tests_properties(cli.replay.aided_schedule PROPERTIES LABELS cli)
