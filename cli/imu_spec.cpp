@@ -267,6 +267,26 @@ bool imu_spec_load(const std::string &name_or_path, imu_spec &spec, std::string 
   return imu_spec_parse(ss.str(), name_or_path, spec, err);
 }
 
+imu_noise_si imu_spec_noise_si(const imu_spec &spec)
+{
+  const double d2r = 3.14159265358979323846 / 180.0, dph = d2r / 3600.0, ug = 1e-6 * 9.80665;
+  imu_noise_si n{};
+  const imu_triad_spec &g = spec.gyro, &a = spec.accel;
+  for (int i = 0; i < 3; ++i) {
+    n.arw_rad_rts[i] = g.white_on ? g.random_walk[i] * d2r / 60.0 : 0.0;
+    n.vrw_mps_rts[i] = a.white_on ? a.random_walk[i] / 60.0 : 0.0;
+    n.bg_turn_on_rps[i] = g.bias_on ? g.bias_sigma[i] * dph : 0.0;
+    n.ba_turn_on_mps2[i] = a.bias_on ? a.bias_sigma[i] * ug : 0.0;
+    n.bg_sigma_rps[i] = g.instability_on ? g.instability_sigma[i] * dph : 0.0;
+    n.bg_tau_s[i] = g.instability_tau_s[i];
+    n.ba_sigma_mps2[i] = a.instability_on ? a.instability_sigma[i] * ug : 0.0;
+    n.ba_tau_s[i] = a.instability_tau_s[i];
+    n.sg_sigma[i] = g.scale_on ? g.scale_sigma_ppm[i] * 1e-6 : 0.0;
+    n.sa_sigma[i] = a.scale_on ? a.scale_sigma_ppm[i] * 1e-6 : 0.0;
+  }
+  return n;
+}
+
 std::string imu_spec_format(const imu_spec &spec)
 {
   imu_spec s = spec;

@@ -94,6 +94,26 @@ bool imu_spec_load(const std::string &name_or_path, imu_spec &spec, std::string 
 bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &spec,
                     std::string &err);
 
+// The spec's noise terms in SI, named as bn_ekf_cfg's fields (issue 8:
+// `--imu FILE` configures the filter from the same file).  A term switched
+// off gives 0.  The filter's bias states are first-order Gauss-Markov: the
+// turn-on bias (a random constant) and the in-run instability are given
+// apart; how the filter folds them into one state is the filter's choice
+// (docs/imu_model.md "For the filter").
+struct imu_noise_si {
+  double arw_rad_rts[3];       // gyro angle random walk (rad/sqrt(s))
+  double vrw_mps_rts[3];       // accel velocity random walk (m/s/sqrt(s))
+  double bg_turn_on_rps[3];    // gyro turn-on bias sigma (rad/s)
+  double ba_turn_on_mps2[3];   // accel turn-on bias sigma (m/s^2)
+  double bg_sigma_rps[3];      // gyro in-run Gauss-Markov sigma (rad/s)
+  double bg_tau_s[3];          // its correlation time (s)
+  double ba_sigma_mps2[3];     // accel in-run Gauss-Markov sigma (m/s^2)
+  double ba_tau_s[3];          // its correlation time (s)
+  double sg_sigma[3];          // gyro scale factor sigma (1)
+  double sa_sigma[3];          // accel scale factor sigma (1)
+};
+imu_noise_si imu_spec_noise_si(const imu_spec &spec);
+
 // Writes the spec as a file that imu_spec_parse reads back to the same values
 // (every key, with %.17g numbers).
 std::string imu_spec_format(const imu_spec &spec);

@@ -36,6 +36,16 @@ int main()
   check_true("ideal: every term off",
              !id.gyro.bias_on && !id.gyro.white_on && !id.accel.quant_on && !id.drop_on);
 
+  // SI view for the filter: 0.07 deg/sqrt(h) = 0.07 pi/180/60 rad/sqrt(s)
+  {
+    bn::imu_noise_si n = bn::imu_spec_noise_si(ln);
+    check_near("SI ARW (rad/sqrt(s))", n.arw_rad_rts[0], 0.07 * 3.14159265358979323846 / 180 / 60, 1e-20, 1e-15);
+    check_near("SI VRW (m/s/sqrt(s))", n.vrw_mps_rts[2], 0.07 / 60, 0, 1e-15);
+    check_near("SI accel turn-on bias (m/s^2)", n.ba_turn_on_mps2[1], 300e-6 * 9.80665, 0, 1e-15);
+    check_near("SI gyro turn-on bias (rad/s)", n.bg_turn_on_rps[1], 3.14159265358979323846 / 180 / 3600, 0, 1e-15);
+    bn::imu_noise_si z = bn::imu_spec_noise_si(id);
+    check_near("SI of ideal: ARW 0", z.arw_rad_rts[0], 0, 0, 0);
+  }
   // A file: base, switches, per-axis and single values, comments, CRLF.
   {
     const std::string text =
