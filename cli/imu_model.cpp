@@ -113,7 +113,15 @@ void imu_model::step_triad(int k, const double *x, double dt, double t, const im
       const double G = s.vib_gain[i];
       const double amp = std::sqrt(G * G - 1.0) * rw * 20.0 * (L / s.vib_gain_ref_g_pp[i]) /
                          st.osc_rms400[i];
-      v += amp * st.osc[i].integral(t - dt, t);
+      // v(t - dt) is the previous sample's v(t) when samples are contiguous
+      // (to 1 ns: t - dt and the previous t differ by rounding); reusing it
+      // also makes the increments telescope exactly
+      const double t0 = t - dt;
+      const double v0 = std::fabs(st.osc_t[i] - t0) < 1e-9 ? st.osc_v[i] : st.osc[i].v(t0);
+      const double v1 = st.osc[i].v(t);
+      st.osc_t[i] = t;
+      st.osc_v[i] = v1;
+      v += amp * (v1 - v0);
     }
     if (s.range_on) {
       const double r = s.range[i] * (k == 0 ? kDegToRad : kG0) * dt;

@@ -87,6 +87,7 @@ class imu_model {
     double shift_n[3] = {0, 0, 0};  // standard normals drawn at the last onset
     bandlimited osc[3];
     double osc_rms400[3] = {1, 1, 1};  // rms of osc's 2.5 ms averages
+    double osc_t[3] = {-1, -1, -1}, osc_v[3] = {0, 0, 0};  // last v(t) evaluated
     triad_state(std::uint64_t seed, int triad);
   };
   void step_triad(int k, const double *x, double dt, double t, const imu_conditions &c,

@@ -9,3 +9,6 @@ foreach(t test_imu_allan_recovery test_imu_six_position)
     target_link_libraries(${t} PRIVATE bn_host)
   endif()
 endforeach()
+# bench_imu_model is defined after the area .cmake files are read
+# (tests/CMakeLists.txt): its link to bn_host is deferred.
+cmake_language(DEFER CALL target_link_libraries bench_imu_model PRIVATE bn_host)
