@@ -2,6 +2,11 @@
 // dispatches to the subcommands of commands.h.
 #include <cstdio>
 #include <cstring>
+#if defined(__SSE__) || defined(_M_X64)
+#include <xmmintrin.h>
+#endif
+
+#include "borenav/bn_config.h"
 
 #include "commands.h"
 
@@ -41,6 +46,15 @@ int cmd_help(int, char **)
 
 int main(int argc, char **argv)
 {
+#if BN_REAL_IS_FLOAT && (defined(__SSE__) || defined(_M_X64))
+  // Float build on x86: flush subnormals to zero (MXCSR FTZ | DAZ).  The
+  // filter's Joseph update forms products of tiny gains that fall below
+  // FLT_MIN; x86 handles those in microcode, 8x slower (bench_ekf: a scalar
+  // update 2.7 us -> 0.29 us).  A Cortex-M4F handles subnormals in hardware
+  // at full speed, so the firmware needs no such switch; the values flushed
+  // are below 1.2e-38 and change no printed digit.
+  _mm_setcsr(_mm_getcsr() | 0x8040);
+#endif
   if (argc < 2) {
     usage(stderr);
     return bn::EXIT_USAGE;
