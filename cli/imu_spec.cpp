@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -301,7 +302,13 @@ std::string imu_spec_format(const imu_spec &spec)
       out += *d.sw ? "on" : "off";
     } else {
       for (int i = 0; i < d.n; ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.17g", i ? "," : "", d.v[i] / d.scale);
+        // the shortest of %.15g / %.16g / %.17g that reads back exactly
+        const double x = d.v[i] / d.scale;
+        for (int prec = 15; prec <= 17; ++prec) {
+          std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+          if (std::strtod(buf, nullptr) == x) break;
+        }
+        if (i) out += ",";
         out += buf;
       }
     }

@@ -115,7 +115,7 @@ struct imu_noise_si {
 imu_noise_si imu_spec_noise_si(const imu_spec &spec);
 
 // Writes the spec as a file that imu_spec_parse reads back to the same values
-// (every key, with %.17g numbers).
+// (every key; each number in the shortest form that reads back exactly).
 std::string imu_spec_format(const imu_spec &spec);
 
 }  // namespace bn
