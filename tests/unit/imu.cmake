@@ -1,5 +1,5 @@
 # The IMU error model's tests (issue 6) link the host library bn_host.
-foreach(t test_rng test_imu_spec test_imu_model test_allan)
+foreach(t test_rng test_imu_spec test_imu_model test_allan test_imu_conditions)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE bn_host)
   endif()
