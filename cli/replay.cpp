@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "ln200_log.h"
 #include "local_frame.h"
+#include "postprocess.h"
 #include "table_io.h"
 
 namespace bn {
@@ -70,6 +71,11 @@ const char *const kHelp =
     "                      interpolated linearly (the pipe tally)\n"
     "  --height-sigma M    height aid sigma (m), default 0.05\n"
     "  --predict-rate HZ   filter prediction rate (Hz), default 10\n"
+    "  --smooth            fixed-interval RTS smoother over the whole run after the\n"
+    "                      forward filter; rows and sigmas are the smoothed ones\n"
+    "                      (temporary disk: about 5.5 kB per prediction epoch)\n"
+    "  --backward-correction  the thesis's backward velocity-error correction\n"
+    "                      between consecutive ZUPT stations (docs/filter.md)\n"
     "  --output-rate HZ    rows per second written (Hz), 0 < HZ <= --rate, and\n"
     "                      --rate / HZ a whole number (default: every sample);\n"
     "                      navigation always runs at the log's rate\n"
@@ -103,6 +109,7 @@ struct options {
   std::string zupt = "off";        // auto | FILE | off
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
+  bool smooth = false, backward = false;
   bool filter() const { return zupt != "off" || !height_aid.empty(); }
 };
 
@@ -226,6 +233,10 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(o.height_aid) && !o.height_aid.empty();
     } else if (a == "--height-sigma") {
       ok = value(v) && number_in(a, v, 0, true, 1e4, false, "m", o.height_sigma, err);
+    } else if (a == "--smooth") {
+      ok = flag(o.smooth);
+    } else if (a == "--backward-correction") {
+      ok = flag(o.backward);
     } else if (a == "--predict-rate") {
       ok = value(v) && number_in(a, v, 0, true, 1e5, false, "Hz", o.predict_hz, err);
     } else if (a == "--output-rate") {
@@ -270,6 +281,12 @@ int parse_options(int argc, char **argv, options &o)
   if (missing) return usage_error(std::string(missing) + " is required");
   if (o.hold_height && !o.height_aid.empty())
     return usage_error("--hold-height and --height-aid both fix the height: give one");
+  if (o.smooth && !o.filter())
+    return usage_error("--smooth needs the filter: give --zupt auto|FILE and/or --height-aid");
+  if (o.backward && o.zupt == "off")
+    return usage_error("--backward-correction needs ZUPT stations: give --zupt auto|FILE");
+  if (o.smooth && o.backward)
+    return usage_error("--smooth and --backward-correction are alternatives: give one");
   if (o.output_rate_hz > 0) {
     double ratio = o.rate_hz / o.output_rate_hz;
     double n = std::round(ratio);
@@ -331,41 +348,61 @@ double max_ratio(const bn_ekf_innov *inf, int n)
   return m;
 }
 
+// The row of the forward run in full precision (postprocess.h's nav_row).
+nav_row capture(double t_s, const bn_nav &nav, std::int64_t epoch)
+{
+  nav_row r;
+  bn_nav_solution sol;
+  bn_nav_get_solution(&nav, &sol);
+  r.t_s = t_s;
+  r.lat_rad = sol.lat_rad;
+  r.lon_rad = sol.lon_rad;
+  r.h_m = sol.h_m;
+  for (int i = 0; i < 3; ++i) {
+    r.v[i] = static_cast<double>(sol.v_l[i]);
+    r.sigma[i] = static_cast<double>(sol.sigma_pos_m[i]);
+    r.sigma[3 + i] = static_cast<double>(sol.sigma_vel_mps[i]);
+    r.sigma[6 + i] = static_cast<double>(sol.sigma_att_rad[i]);
+    r.zupt_innov[i] = (nav.flags & BN_NAV_ZUPT_DONE) ? static_cast<double>(nav.last_zupt[i].innov) : 0.0;
+  }
+  for (int i = 0; i < 4; ++i) r.q[i] = static_cast<double>(sol.q_b2l[i]);
+  r.stationary = (sol.flags & BN_NAV_STATIONARY) ? 1.0 : 0.0;
+  r.ratio[0] = max_ratio(nav.last_zupt, 3);
+  r.ratio[1] = max_ratio(nav.last_zaru, 3);
+  r.ratio[2] = max_ratio(&nav.last_height, 1);
+  r.epoch = epoch;
+  return r;
+}
+
 struct row_maker {
   const local_frame &lf;
   long flagged = 0;  // rows with pitch within kPitchTol of +-90 deg
   static constexpr double kPitchTol = 1e-3;  // rad: roll/azimuth not separable closer
 
-  void make(double t_s, const bn_nav &nav, bool filter, double out[kMaxCols])
+  void make(const nav_row &rw, bool filter, double out[kMaxCols])
   {
     const double r2d = 180.0 / 3.14159265358979323846;
-    bn_nav_solution sol;
-    bn_nav_get_solution(&nav, &sol);
-    double lat = sol.lat_rad * r2d, lon = sol.lon_rad * r2d;
-    double h = sol.h_m;
+    double lat = rw.lat_rad * r2d, lon = rw.lon_rad * r2d;
     if (lon > 180.0) lon -= 360.0;
     if (lon <= -180.0) lon += 360.0;
     double e, n, u;
-    lf.enu(lat, lon, h, e, n, u);
-    bn_real C[3][3], p, r, a;
-    bn_q_to_dcm(sol.q_b2l, C);  // reference times residual (bn_mech.h)
+    lf.enu(lat, lon, rw.h_m, e, n, u);
+    bn_real q[4], C[3][3], p, r, a;
+    for (int i = 0; i < 4; ++i) q[i] = static_cast<bn_real>(rw.q[i]);
+    bn_q_to_dcm(q, C);
     if (bn_dcm_to_euler(C, static_cast<bn_real>(kPitchTol), &p, &r, &a) == BN_FLAGGED) ++flagged;
-    double v[kBaseCols] = {t_s, lat, lon, h, e, n, u, static_cast<double>(sol.v_l[0]),
-                           static_cast<double>(sol.v_l[1]), static_cast<double>(sol.v_l[2]),
+    double v[kBaseCols] = {rw.t_s, lat, lon, rw.h_m, e, n, u, rw.v[0], rw.v[1], rw.v[2],
                            static_cast<double>(p) * r2d, static_cast<double>(r) * r2d,
                            static_cast<double>(a) * r2d};
     std::memcpy(out, v, sizeof v);
     if (!filter) return;
     double *f = out + kBaseCols;
-    for (int i = 0; i < 3; ++i) {
-      f[i] = static_cast<double>(sol.sigma_pos_m[i]);
-      f[3 + i] = static_cast<double>(sol.sigma_vel_mps[i]);
-      f[6 + i] = static_cast<double>(sol.sigma_att_rad[i]) * r2d;
-    }
-    f[9] = (sol.flags & BN_NAV_STATIONARY) ? 1.0 : 0.0;
-    f[10] = max_ratio(nav.last_zupt, 3);
-    f[11] = max_ratio(nav.last_zaru, 3);
-    f[12] = max_ratio(&nav.last_height, 1);
+    for (int i = 0; i < 6; ++i) f[i] = rw.sigma[i];
+    for (int i = 6; i < 9; ++i) f[i] = rw.sigma[i] * r2d;
+    f[9] = rw.stationary;
+    f[10] = rw.ratio[0];
+    f[11] = rw.ratio[1];
+    f[12] = rw.ratio[2];
   }
 };
 
@@ -489,8 +526,28 @@ int cmd_replay(int argc, char **argv)
   table_writer w(out, cols);
   w.header();
   double row[kMaxCols];
-  rows.make(reader.t_start(), nav, o.filter(), row);
-  w.row(row);
+  // Post-processing keeps the forward rows in a spool for a second pass.
+  const bool post = o.smooth || o.backward;
+  row_spool spool;
+  rts_smoother smoother;
+  station_tracker stations;
+  std::vector<double> epoch_t;  // time of each filter epoch (smoother)
+  if (post) {
+    std::string perr;
+    if (!spool.open(perr) || (o.smooth && !smoother.open(nav.ekf.n, perr))) {
+      std::fprintf(stderr, "borenav replay: %s\n", perr.c_str());
+      return fail(EXIT_IO);
+    }
+    if (o.smooth) smoother.attach(&nav.ekf);
+  }
+  epoch_t.push_back(reader.t_start());
+  auto emit = [&](const nav_row &rw) -> bool {
+    if (post) return spool.put(rw);
+    rows.make(rw, o.filter(), row);
+    w.row(row);
+    return true;
+  };
+  emit(capture(reader.t_start(), nav, 0));
 
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
   long k = 0, n_rows = 1;
@@ -521,10 +578,17 @@ int cmd_replay(int argc, char **argv)
         }
       }
     }
+    if (ncfg.filter && nav.since_predict == 0) {  // a filter epoch ended here
+      epoch_t.push_back(rec.t_s);
+      if (o.backward)
+        stations.epoch(rec.t_s, (nav.flags & BN_NAV_ZUPT_DONE) != 0, capture(rec.t_s, nav, 0).zupt_innov);
+    }
     ++k;
     if (k % every == 0) {
-      rows.make(rec.t_s, nav, o.filter(), row);
-      w.row(row);
+      if (!emit(capture(rec.t_s, nav, static_cast<std::int64_t>(epoch_t.size()) - 1))) {
+        std::fprintf(stderr, "borenav replay: write error on the temporary row file\n");
+        return fail(EXIT_IO);
+      }
       ++n_rows;
     }
     got = reader.next(rec, err);
@@ -534,6 +598,54 @@ int cmd_replay(int argc, char **argv)
     return fail(EXIT_DATA);
   }
   close_in();
+
+  if (post) {
+    std::string perr;
+    if (o.smooth && (!smoother.finish(&nav.ekf, perr) || !smoother.run(perr))) {
+      std::fprintf(stderr, "borenav replay: %s\n", perr.c_str());
+      return fail(EXIT_NAV);
+    }
+    if (o.smooth && smoother.epochs() != epoch_t.size()) {
+      std::fprintf(stderr, "borenav replay: smoother: %zu epochs recorded, %zu expected\n",
+                   smoother.epochs(), epoch_t.size());
+      return fail(EXIT_NAV);
+    }
+    if (!spool.rewind()) {
+      std::fprintf(stderr, "borenav replay: cannot read back the temporary row file\n");
+      return fail(EXIT_IO);
+    }
+    nav_row rw;
+    std::size_t cursor = 0;
+    const int ns = nav.ekf.n;
+    std::vector<double> e(static_cast<std::size_t>(ns));
+    while (spool.get(rw)) {
+      if (o.smooth) {
+        // the smoothed error at the row's time: at an epoch, e_s(k); between
+        // epochs k and k+1, linear from e_s(k) to e_s(k+1) + dx(k+1) (the
+        // smoothed error of the prediction just before the update at k+1)
+        std::size_t kk = static_cast<std::size_t>(rw.epoch);
+        const double *a = smoother.err_s(kk);
+        double tau = 0.0;
+        if (kk + 1 < epoch_t.size() && rw.t_s > epoch_t[kk])
+          tau = (rw.t_s - epoch_t[kk]) / (epoch_t[kk + 1] - epoch_t[kk]);
+        const double *b = (kk + 1 < epoch_t.size()) ? smoother.err_s_before(kk + 1) : a;
+        for (int i = 0; i < ns; ++i)
+          e[static_cast<std::size_t>(i)] = (1.0 - tau) * a[i] + tau * b[i];
+        apply_error(e.data(), ns, rw);
+        const double *sg = smoother.sigma_s(kk);
+        for (int i = 0; i < 9; ++i) rw.sigma[i] = sg[i];
+      } else {
+        backward_correct(stations.intervals(), cursor, rw);
+      }
+      rows.make(rw, o.filter(), row);
+      w.row(row);
+    }
+    if (o.smooth)
+      std::fprintf(stderr, "borenav replay: smoothed over %zu filter epochs\n", smoother.epochs());
+    else
+      std::fprintf(stderr, "borenav replay: backward correction over %zu station intervals\n",
+                   stations.intervals().size());
+  }
 
   if (reader.gaps() > kMaxGapWarnings)
     std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
