@@ -92,6 +92,9 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
     bn_ekf_accum z = {0};
     f->acc = z;
   }
+  for (i = 0; i < BN_EKF_NMAX; ++i) f->x_fed[i] = BN_R(0.0);
+  f->hook = NULL;
+  f->hook_ctx = NULL;
   f->n_predict = f->n_update = f->n_reject = 0;
   return BN_OK;
 }
@@ -197,6 +200,8 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
   bn_real T = a->T_s, Cm[3][3], Qv[3][3], Qa[3][3];
   bn_earth_local el;
   if (!(T > BN_R(0.0))) return BN_FLAGGED;
+  if (f->hook) f->hook(f->hook_ctx, f, BN_EKF_HOOK_BEFORE_PREDICT);
+  for (i = 0; i < BN_EKF_NMAX; ++i) f->x_fed[i] = BN_R(0.0);
   bn_earth_local_eval(E, x->lat_rad, x->h_m, x->v_l, &el);
 
   /* F T from the interval sums */
@@ -288,6 +293,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     f->acc = z;
   }
   f->n_predict++;
+  if (f->hook) f->hook(f->hook_ctx, f, BN_EKF_HOOK_AFTER_PREDICT);
   for (i = 0; i < n; ++i)
     if (!bn_isfinite(f->P[i][i])) return BN_E_STATE;
   return BN_OK;
@@ -468,7 +474,10 @@ void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
       f->s_g[i] -= f->x[BN_EKF_SG + i];
     }
   }
-  for (i = 0; i < BN_EKF_NMAX; ++i) f->x[i] = BN_R(0.0);
+  for (i = 0; i < BN_EKF_NMAX; ++i) {
+    f->x_fed[i] += f->x[i];
+    f->x[i] = BN_R(0.0);
+  }
 }
 
 unsigned bn_ekf_health(const bn_ekf *f, const bn_nav_state *x)

@@ -112,8 +112,19 @@ typedef struct {
   bn_real w_c_dt[3];    /**< sum of (2 w_ie + w_el) dt (rad) */
 } bn_ekf_accum;
 
+/** Phases of the prediction hook (bn_ekf.hook). */
+enum {
+  BN_EKF_HOOK_BEFORE_PREDICT = 0, /**< P is the epoch's final P_f(k); x_fed its corrections */
+  BN_EKF_HOOK_AFTER_PREDICT = 1   /**< P is P_p(k+1), Phi the transition k -> k+1 */
+};
+
+struct bn_ekf_s;
+/** Optional observer of each prediction, for a fixed-interval smoother on
+ *  the host (NULL on firmware).  Called twice per bn_ekf_predict. */
+typedef void (*bn_ekf_hook_fn)(void *ctx, const struct bn_ekf_s *f, int phase);
+
 /** The filter instance (caller-owned). */
-typedef struct {
+typedef struct bn_ekf_s {
   bn_ekf_cfg cfg;
   uint8_t n;                            /**< 15 or 21 */
   bn_real x[BN_EKF_NMAX];               /**< error state, reset by feedback */
@@ -127,6 +138,11 @@ typedef struct {
   bn_real b_g_rps[3];                   /**< gyro bias estimate (rad/s) */
   bn_real s_a[3];                       /**< accel scale-factor estimate (1) */
   bn_real s_g[3];                       /**< gyro scale-factor estimate (1) */
+  /** corrections fed back since the last prediction (sum of x at each
+   *  bn_ekf_feedback), for a smoother */
+  bn_real x_fed[BN_EKF_NMAX];
+  bn_ekf_hook_fn hook;                  /**< NULL, or the prediction observer */
+  void *hook_ctx;                       /**< its context */
   uint32_t n_predict, n_update, n_reject;
 } bn_ekf;
 

@@ -43,3 +43,32 @@ add_test(NAME cli.replay.aided_schedule
                  -DWANT_RC=0 "-DERR_RE=filter: 1500 predictions, 600 ZUPT epochs"
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/expect.cmake)
 set_tests_properties(cli.replay.aided_schedule PROPERTIES LABELS cli)
+
+# Smoothing and backward correction against the sample log's truth.  The
+# forward filter's horizontal error on this 1 Hz lab log is 2.5 m (the
+# turns start and stop within one sample, docs/filter.md); the smoother
+# must bring it under 0.3 m (measured 0.13 m) and the azimuth under 0.2 deg
+# (measured 0.12), the backward correction under 1 m (measured 0.81 m).
+bn_replay_expect(smooth_needs_filter 2 "--smooth needs the filter"
+                 "${bn_sample_log}|${bn_start}|--smooth")
+bn_replay_expect(smooth_and_backward 2 "--smooth and --backward-correction are alternatives"
+                 "${bn_sample_log}|${bn_start}|--zupt|auto|--smooth|--backward-correction")
+bn_replay_expect(backward_needs_zupt 2 "--backward-correction needs ZUPT stations"
+                 "${bn_sample_log}|${bn_start}|--height-aid|1106.6|--backward-correction")
+set(bn_truth_tols "t_s=0|lat_deg=1|lon_deg=1|h_m=0.05|up_m=0.05|ve_mps=0.05|vn_mps=0.05|vu_mps=0.01|pitch_deg=0.02|roll_deg=0.02")
+foreach(mode smooth backward)
+  if(mode STREQUAL "smooth")
+    set(flag "--smooth")
+    set(tols "${bn_truth_tols}|east_m=0.3|north_m=0.3|azimuth_deg=0.2")
+  else()
+    set(flag "--backward-correction")
+    set(tols "${bn_truth_tols}|east_m=1.0|north_m=1.0|azimuth_deg=1.0")
+  endif()
+  add_test(NAME golden.replay_truth_${mode}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:borenav_cli>" "-DCMP=$<TARGET_FILE:csv_compare>"
+                   "-DARGS=replay|${bn_sample_log}|${bn_start}|--zupt|auto|--height-aid|1106.6|${flag}"
+                   "-DOUT=${bn_aid_dir}/truth_${mode}.csv" "-DWANT=${PROJECT_SOURCE_DIR}/data/sample_1hz_truth.csv"
+                   "-DTOLS=${tols}|--extra-ok"
+                   -P ${PROJECT_SOURCE_DIR}/tests/golden/scripts/replay_compare.cmake)
+  set_tests_properties(golden.replay_truth_${mode} PROPERTIES LABELS golden)
+endforeach()

@@ -20,13 +20,19 @@
 int main(int argc, char **argv)
 {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: csv_compare GOT WANT COL=TOL [COL=TOL ...] [--every N]\n");
+    std::fprintf(stderr, "usage: csv_compare GOT WANT COL=TOL [COL=TOL ...] [--every N] "
+                         "[--extra-ok]\n(--extra-ok: GOT may carry more columns than WANT)\n");
     return 2;
   }
   std::map<std::string, double> tol;
   long every = 1;
+  bool extra_ok = false;
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
+    if (a == "--extra-ok") {
+      extra_ok = true;
+      continue;
+    }
     if (a == "--every" && i + 1 < argc) {
       every = std::atol(argv[++i]);
       continue;
@@ -44,7 +50,13 @@ int main(int argc, char **argv)
     std::fprintf(stderr, "csv_compare: %s\n", err.c_str());
     return 2;
   }
-  if (got.cols != want.cols) {
+  // each WANT column's index in GOT (the same order unless --extra-ok)
+  std::vector<int> gi;
+  for (const std::string &c : want.cols) gi.push_back(got.col(c));
+  bool same = got.cols == want.cols;
+  bool subset = extra_ok;
+  for (int g : gi) subset = subset && g >= 0;
+  if (!same && !subset) {
     std::fprintf(stderr, "csv_compare: %s and %s have different columns\n", argv[1], argv[2]);
     return 1;
   }
@@ -67,7 +79,7 @@ int main(int argc, char **argv)
     double worst = 0.0, at = 0.0;
     for (std::size_t r = 0; r < n; ++r) {
       const std::vector<double> &w = want.rows[r * static_cast<std::size_t>(every)];
-      double d = got.rows[r][c] - w[c];
+      double d = got.rows[r][static_cast<std::size_t>(gi[c])] - w[c];
       if (wrap) d = std::remainder(d, 360.0);
       d = std::fabs(d);
       if (!(d <= worst)) {  // NaN counts as worst
