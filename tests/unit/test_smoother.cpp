@@ -142,9 +142,12 @@ int main()
   }
   std::printf("smoothed vs batch: worst state difference %.3e, worst sigma difference %.3e\n",
               worst_x, worst_s);
-  // rounding of a 80 x 80 Gauss-Jordan and the RTS recursion: 1e-9 relative
-  // to states and sigmas of order 1
-  check_near("smoothed states = batch least squares", worst_x, 0.0, 1e-9, 0.0);
-  check_near("smoothed sigmas = sqrt(diag(batch information^-1))", worst_s, 0.0, 1e-9, 0.0);
+  // double: rounding of a 80 x 80 Gauss-Jordan and the RTS recursion, 1e-9
+  // relative to states and sigmas of order 1.  float: the hook reads P, Phi
+  // and the corrections from the float bn_ekf, 6e-8 relative each; over 40
+  // epochs 1e-6 bounds it (measured 1.1e-7)
+  const double tol = BN_REAL_IS_FLOAT ? 1e-6 : 1e-9;
+  check_near("smoothed states = batch least squares", worst_x, 0.0, tol, 0.0);
+  check_near("smoothed sigmas = sqrt(diag(batch information^-1))", worst_s, 0.0, tol, 0.0);
   return check_failures();
 }
