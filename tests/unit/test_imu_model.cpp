@@ -283,6 +283,42 @@ int main()
                5 / std::sqrt(3000.0), 0);
   }
 
+  // Pitch and roll recover: the parasitic oscillation integrates to a
+  // bounded velocity (and angle), it does not accumulate.  Same seed with the
+  // vibration term on and off: the white noise streams are shared, so the
+  // difference is the oscillation alone.  Bound on its integral:
+  // amp * sqrt(2/K) * sum_k 2/w_k <= amp * sqrt(2/K) * K * 2 / (2 pi 80 Hz).
+  {
+    imu_spec s;
+    bn::imu_spec_builtin("ln200", s);
+    imu_spec off = s;
+    off.accel.vib_on = off.gyro.vib_on = false;
+    imu_model a(s, 21), b(off, 21);
+    imu_conditions vib;
+    vib.vibrating = true;
+    vib.vib_g_pp[0] = vib.vib_g_pp[1] = 6, vib.vib_g_pp[2] = 20;
+    double cum = 0, worst = 0, at_stop = 0, worst_after = 0;
+    const int n_vib = 400 * 120, n_all = 400 * 240;
+    for (int k = 0; k < n_all; ++k) {
+      const imu_conditions &c = k < n_vib ? vib : still;
+      imu_output oa = a.apply(xth, xv, dt, (k + 1) * dt, c), ob = b.apply(xth, xv, dt, (k + 1) * dt, c);
+      cum += oa.dv[2] - ob.dv[2];
+      if (k < n_vib) worst = std::fmax(worst, std::fabs(cum));
+      if (k == n_vib - 1) at_stop = cum;
+      if (k >= n_vib) worst_after = std::fmax(worst_after, std::fabs(cum - at_stop));
+    }
+    // rms of the 400 Hz parasitic samples at 20 g p-p: sqrt(G^2-1) sigma_400 L/L_ref
+    const double sigma400 = 0.07 / 60.0 * 20.0;
+    const double amp = std::sqrt(210.0 * 210.0 - 1) * sigma400 * 20.0 / 22.0 / 0.9;
+    const double bound = amp * std::sqrt(2.0 / 32) * 32 * 2 / (2 * imu_test::kPi * 80) + 2 * 6.1e-5;
+    std::printf("   parasitic accel z: max |integral| %.4g m/s over 2 min of vibration (bound %.3g)\n",
+                worst, bound);
+    check_near("accel z parasitic velocity stays bounded (m/s)", worst, 0, bound, 0);
+    // after the vibration: nothing more accumulates (quantization of the
+    // two runs' residuals differ by at most an LSB each)
+    check_near("nothing accumulates after the vibration (m/s)", worst_after, 0, 2 * 6.1e-5, 0);
+  }
+
   // Temperature: accelerometer bias = 100 ug per (deg C/min) of gradient
   // (the 10 and 1.5 deg C/min cases of thesis section 3.4); gyro noise sd
   // factor 1 + 0.01 (T - 22 deg C)
