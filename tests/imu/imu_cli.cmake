@@ -41,3 +41,7 @@ bn_allan_expect(bad_line 1 "bad\\.log:2: " ".*" "${bn_allan_dir}/bad.log|--rate|
 file(WRITE ${bn_allan_dir}/short.log "0 0 1e-5 0 0 0.98\n0 0 1e-5 0 0 0.98\n")
 bn_allan_expect(too_short 1 "too few" ".*" "${bn_allan_dir}/short.log|--rate|10")
 bn_allan_expect(missing 3 "nonexistent\\.log:0: cannot open" ".*" "${bn_allan_dir}/nonexistent.log|--rate|10")
+
+add_executable(updown_check ${CMAKE_CURRENT_LIST_DIR}/updown_check.cpp)
+target_link_libraries(updown_check PRIVATE bn_host)
+target_compile_options(updown_check PRIVATE ${BN_CXX_WARNINGS})
