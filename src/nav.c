@@ -27,6 +27,8 @@ static void bn_nav_clear_innov(bn_nav *n)
   n->last_zupt[0] = n->last_zupt[1] = n->last_zupt[2] = bn_innov_none;
   n->last_zaru[0] = n->last_zaru[1] = n->last_zaru[2] = bn_innov_none;
   n->last_height = bn_innov_none;
+  n->last_axial = bn_innov_none;
+  n->last_borehole[0] = n->last_borehole[1] = bn_innov_none;
 }
 
 bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
@@ -50,6 +52,8 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   n->flags = 0;
   bn_nav_clear_innov(n);
   n->n_samples = n->n_zupt = n->n_zaru = n->n_height = n->n_rejected = 0;
+  n->n_axial = n->n_borehole = 0;
+  bn_v3_set(n->w_b_rps, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   return BN_OK;
 }
 
@@ -89,6 +93,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
   st = bn_mech_step(&n->mech, &s);
   if (st != BN_OK) return st;
   n->n_samples++;
+  bn_v3_scale(s.dtheta_b, BN_R(1.0) / s.dt_s, n->w_b_rps);
   if (n->zupt.stationary) {
     n->flags |= BN_NAV_STATIONARY;
     bn_v3_add(n->w_sum, s.dtheta_b, n->w_sum);
@@ -128,20 +133,68 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
   return BN_OK;
 }
 
+static bn_status bn_nav_finish_aid(bn_nav *n, bn_status st);
+
 bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m)
 {
   bn_status st;
   if (!n) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
   st = bn_ekf_update_height(&n->ekf, &n->mech.x, h_m, sigma_m, &n->last_height);
+  if (st == BN_OK) n->n_height++;
+  return bn_nav_finish_aid(n, st);
+}
+
+static bn_status bn_nav_finish_aid(bn_nav *n, bn_status st)
+{
   if (st == BN_OK) {
     bn_ekf_feedback(&n->ekf, &n->mech.x, &n->cfg.mech.earth);
-    n->n_height++;
   } else if (st == BN_REJECTED) {
     n->n_rejected++;
     n->flags |= BN_NAV_REJECTED;
   }
   return st;
+}
+
+bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps, bn_real sigma_mps)
+{
+  bn_status st;
+  if (!n || !a_b) return BN_E_ARG;
+  if (!n->cfg.filter) return BN_E_STATE;
+  st = bn_ekf_update_body_velocity_dir(&n->ekf, &n->mech.x, a_b, v_mps, sigma_mps, &n->last_axial);
+  if (st == BN_OK) n->n_axial++;
+  return bn_nav_finish_aid(n, st);
+}
+
+bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y_t_b[3],
+                              const bn_real lever_b_m[3], bn_real sigma_mps)
+{
+  bn_status st, s2;
+  bn_real w[3], q[4], C[3][3], w_ie[3], w_ie_b[3], vl[3];
+  if (!n || !x_t_b || !y_t_b) return BN_E_ARG;
+  if (!n->cfg.filter) return BN_E_STATE;
+  /* the lever-arm velocity of the sensor: (w_ib - C_l2b w_ie) x r */
+  bn_v3_set(vl, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  if (lever_b_m) {
+    bn_nav_state_attitude(&n->mech.x, q);
+    bn_q_to_dcm(q, C);
+    bn_earth_rate_l(&n->cfg.mech.earth, n->mech.x.lat_rad, w_ie);
+    bn_m3_tmulv((const bn_real(*)[3])C, w_ie, w_ie_b);
+    bn_v3_sub(n->w_b_rps, w_ie_b, w);
+    bn_v3_cross(w, lever_b_m, vl);
+  }
+  st = bn_ekf_update_body_velocity_dir(&n->ekf, &n->mech.x, x_t_b, bn_v3_dot(vl, x_t_b), sigma_mps,
+                                       &n->last_borehole[0]);
+  s2 = bn_ekf_update_body_velocity_dir(&n->ekf, &n->mech.x, y_t_b, bn_v3_dot(vl, y_t_b), sigma_mps,
+                                       &n->last_borehole[1]);
+  bn_nav_count(n, n->last_borehole, 2);
+  if (st == BN_OK || s2 == BN_OK) {
+    n->n_borehole++;
+    bn_ekf_feedback(&n->ekf, &n->mech.x, &n->cfg.mech.earth);
+  }
+  /* the worse of the two: errors (negative) first, then BN_REJECTED */
+  if (st < 0 || s2 < 0) return (st < s2) ? st : s2;
+  return (st > s2) ? st : s2;
 }
 
 void bn_nav_force_stationary(bn_nav *n, uint8_t mode) { bn_zupt_force(&n->zupt, mode); }

@@ -223,6 +223,16 @@ bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
                                       const bn_real v_b_meas_mps[3], const bn_real sigma_mps[3],
                                       unsigned mask, bn_ekf_innov info[3]);
 
+/**
+ * Velocity along one body direction u_b (unit): z = u_b . (C_est^T v_est)
+ * - v_meas, h_v = (C u_b)^T, h_phi = -(C u_b)^T [v x].  The along-hole speed
+ * from measured depth (u = the tool axis) and the borehole constraint (u
+ * across it) are instances.
+ */
+bn_status bn_ekf_update_body_velocity_dir(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
+                                          bn_real v_meas_mps, bn_real sigma_mps,
+                                          bn_ekf_innov *info);
+
 /** Position in the local ENU frame at the current point: z = dr measured as
  *  (est - meas) in metres E, N, U; mask as above. */
 bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],

@@ -54,8 +54,9 @@ typedef struct {
   bn_real w_sum[3];        /**< sum of compensated dtheta while stationary (rad) */
   bn_real w_T;             /**< its duration (s) */
   unsigned flags;          /**< BN_NAV_* of the last step */
-  bn_ekf_innov last_zupt[3], last_zaru[3], last_height;
-  uint32_t n_samples, n_zupt, n_zaru, n_height, n_rejected;
+  bn_ekf_innov last_zupt[3], last_zaru[3], last_height, last_axial, last_borehole[2];
+  bn_real w_b_rps[3];      /**< last compensated body rate (rad/s), for lever arms */
+  uint32_t n_samples, n_zupt, n_zaru, n_height, n_axial, n_borehole, n_rejected;
 } bn_nav;
 
 /** Defaults for an LN-200 at rate_hz: filter on, ZUPT + ZARU on, prediction
@@ -78,6 +79,29 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw);
 
 /** Height aiding (pipe tally, known TVD): one gated update and feedback. */
 bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m);
+
+/**
+ * Along-hole speed (measured depth): the mean speed along the tool axis
+ * a_b (unit, body) over the last depth interval, v = dMD/dt, as a velocity
+ * along a_b at this epoch; the sensor's lever-arm velocity is along-axis
+ * free (it is perpendicular to the spin axis).  One gated update and
+ * feedback.
+ * @param sigma_mps  1-sigma of dMD/dt: the depth error model's increment
+ *                   noise and scale term over the interval (docs/drilling.md)
+ */
+bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
+                                 bn_real sigma_mps);
+
+/**
+ * The borehole (non-holonomic) constraint: the spin axis does not move
+ * across the hole, so the sensor's velocity across the tool axis is the
+ * lever-arm term w x r only (r_b: the sensor's offset from the spin axis,
+ * body axes, m; w the compensated rate relative to the Earth).  Two gated
+ * updates along the tool frame's x_t and y_t (body unit vectors) with the
+ * given sigma (vibration, hole enlargement), then feedback.
+ */
+bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y_t_b[3],
+                              const bn_real lever_b_m[3], bn_real sigma_mps);
 
 /** Force the stationary decision from a schedule (BN_ZUPT_AUTO to release). */
 void bn_nav_force_stationary(bn_nav *n, uint8_t mode);

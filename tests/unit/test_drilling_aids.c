@@ -1,0 +1,143 @@
+/*
+ * test_drilling_aids: the along-axis and cross-axis velocity measurements.
+ *  1. The measurement row of bn_ekf_update_body_velocity_dir against a
+ *     finite difference: perturb a state by a known error (velocity and
+ *     attitude, estimate minus truth as in bn_ekf.h), evaluate
+ *     z = u_b . (C_est^T v_est) - u_b . (C^T v) directly, compare with the
+ *     innovation the update reports for x = 0 (which is z itself).
+ *  2. Through the facade: a tool drilling straight down an inclined hole
+ *     (inclination 60 deg, azimuth 45 deg, 36 m/h along its axis), readings
+ *     computed here (f_l = (2 w_ie + w_el) x v - g_l, w = w_ie + w_el,
+ *     attitude constant in l), started with a 5 cm/s velocity error across
+ *     the axis and 2 cm/s along it: the borehole constraint and the axial
+ *     speed from measured depth at 1 Hz remove both within a minute.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "borenav/bn_math.h"
+#include "borenav/bn_nav.h"
+#include "check.h"
+
+#define PI 3.14159265358979323846
+static const double lat0 = 51.0794278 * PI / 180.0, lon0 = -114.132858 * PI / 180.0, h0 = 1106.6;
+
+static void test_row(void)
+{
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state xt, xe;
+  bn_real vt[3] = {BN_R(0.3), BN_R(-0.2), BN_R(-0.5)}, u[3] = {BN_R(0.6), BN_R(0.0), BN_R(-0.8)};
+  bn_real dv[3] = {BN_R(1e-3), BN_R(-2e-3), BN_R(0.5e-3)}, phi[3] = {BN_R(2e-4), BN_R(-1e-4), BN_R(3e-4)};
+  bn_real Ct[3][3], Ce[3][3], qt[4], dq[4], mphi[3], vb[3], ve[3], want, got;
+  bn_ekf_innov inf;
+  int i;
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&xt, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, vt, BN_R(0.3), BN_R(-0.4), BN_R(1.0));
+  /* estimate: v_est = v + dv, C_est = (I - [phi x]) C ~ exp(-phi) C */
+  xe = xt;
+  for (i = 0; i < 3; ++i) xe.v_l[i] = vt[i] + dv[i];
+  bn_nav_state_attitude(&xt, qt);
+  bn_v3_scale(phi, -BN_R(1.0), mphi);
+  bn_q_from_rotvec(mphi, dq);
+  bn_q_mul(dq, qt, xe.q_b2l);
+  bn_q_to_dcm(qt, Ct);
+  bn_q_to_dcm(xe.q_b2l, Ce);
+  bn_m3_tmulv((const bn_real(*)[3])Ce, xe.v_l, vb);
+  bn_m3_tmulv((const bn_real(*)[3])Ct, vt, ve);
+  want = bn_v3_dot(u, vb) - bn_v3_dot(u, ve); /* the error the row must predict */
+  /* with the huge gate the update never rejects; its innovation is z(x = 0) */
+  f.cfg.gate = BN_R(1e30);
+  bn_ekf_update_body_velocity_dir(&f, &xe, u, bn_v3_dot(u, ve), BN_R(0.01), &inf);
+  got = inf.innov;
+  /* first order in |phi| |v| ~ 2e-4: the second-order rest is 1e-8 m/s */
+  check_near("body-velocity row: innovation = u.(C_est^T v_est) - u.(C^T v)", (double)got,
+             (double)want, BN_REAL_IS_FLOAT ? 1e-7 : 1e-12, 0.0);
+  {
+    /* and that innovation equals h . dx to first order: rebuild h . dx */
+    bn_real C[3][3], ul[3], t[3], hdx;
+    bn_q_to_dcm(xe.q_b2l, C);
+    bn_m3_mulv((const bn_real(*)[3])C, u, ul);
+    bn_v3_cross(xe.v_l, ul, t);
+    hdx = bn_v3_dot(ul, dv) + bn_v3_dot(t, phi);
+    /* second-order rest: |phi||dv| + |phi|^2 |v| / 2 = 8.5e-7 + 4e-8 m/s */
+    check_near("body-velocity row: h dx predicts the error (first order)", (double)hdx,
+               (double)want, 1e-6, 0.0);
+  }
+}
+
+static void test_inclined_hole(void)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double rate = 100.0, dt = 1.0 / rate, T = 120.0, speed = 36.0 / 3600.0;
+  const double inc = 60.0 * PI / 180, azi = 45.0 * PI / 180;
+  bn_nav nav;
+  bn_nav_cfg cfg = bn_nav_cfg_default((bn_real)rate);
+  bn_nav_state x0;
+  bn_real C[3][3], v0[3], a_b[3] = {0, 0, -1}, x_t[3] = {-1, 0, 0}, y_t[3] = {0, 1, 0};
+  double t_l[3], v[3], M, N;
+  long k, n = (long)(T * rate);
+  int i;
+  bn_real Mr, Nr;
+  /* body attitude: tool axis a_b = -z points downhole at (inc, azi):
+   * t = [sin I sin A, sin I cos A, -cos I]; with pitch p, roll 0, azimuth A:
+   * C (-z) = -(column 3 of C) = [sA sp, cA sp, -cp] for roll 0 -> p = I */
+  bn_euler_to_dcm((bn_real)inc, BN_R(0.0), (bn_real)azi, C);
+  for (i = 0; i < 3; ++i) t_l[i] = -(double)C[i][2];
+  for (i = 0; i < 3; ++i) v[i] = speed * t_l[i];
+  bn_earth_radii(E, (bn_real)lat0, &Mr, &Nr);
+  M = (double)Mr;
+  N = (double)Nr;
+  cfg.filter = 1;
+  cfg.zupt_on = 0;
+  bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)inc, BN_R(0.0), (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
+  /* velocity error: 5 cm/s along x_t (cross), 2 cm/s along the axis */
+  for (i = 0; i < 3; ++i)
+    x0.v_l[i] = (bn_real)(v[i] + 0.05 * (double)C[i][0] * -1.0 + 0.02 * t_l[i]);
+  cfg.ekf.p0_vel_mps[0] = cfg.ekf.p0_vel_mps[1] = cfg.ekf.p0_vel_mps[2] = BN_R(0.1);
+  bn_nav_init(&nav, &cfg, &x0);
+  for (k = 1; k <= n; ++k) {
+    double tm = ((double)k - 0.5) * dt;
+    double lat = lat0 + v[1] * tm / (M + h0), h = h0 + v[2] * tm;
+    double g = (double)bn_earth_gravity(E, (bn_real)lat, (bn_real)h);
+    double w_ie[3] = {0.0, E->we_rps * cos(lat), E->we_rps * sin(lat)};
+    double w_el[3] = {-v[1] / (M + h), v[0] / (N + h), v[0] * tan(lat) / (N + h)};
+    double a[3], f[3], w[3];
+    bn_sample s;
+    for (i = 0; i < 3; ++i) {
+      a[i] = 2.0 * w_ie[i] + w_el[i];
+      w[i] = w_ie[i] + w_el[i];
+    }
+    f[0] = a[1] * v[2] - a[2] * v[1];
+    f[1] = a[2] * v[0] - a[0] * v[2];
+    f[2] = a[0] * v[1] - a[1] * v[0] + g;
+    s.dt_s = (bn_real)dt;
+    for (i = 0; i < 3; ++i) {
+      s.dv_b[i] = (bn_real)(((double)C[0][i] * f[0] + (double)C[1][i] * f[1] + (double)C[2][i] * f[2]) * dt);
+      s.dtheta_b[i] = (bn_real)(((double)C[0][i] * w[0] + (double)C[1][i] * w[1] + (double)C[2][i] * w[2]) * dt);
+    }
+    bn_nav_step(&nav, &s);
+    if (nav.since_predict == 0) bn_nav_aid_borehole(&nav, x_t, y_t, NULL, BN_R(0.005));
+    if (k % 100 == 0) bn_nav_aid_axial_speed(&nav, a_b, (bn_real)speed, BN_R(0.002));
+  }
+  {
+    double err = 0.0;
+    for (i = 0; i < 3; ++i) err += ((double)nav.mech.x.v_l[i] - v[i]) * ((double)nav.mech.x.v_l[i] - v[i]);
+    err = sqrt(err);
+    printf("inclined hole: velocity error after %g s: %.2e m/s (started at 5.4e-2); %u borehole, "
+           "%u axial updates, %u rejected\n", T, err, (unsigned)nav.n_borehole,
+           (unsigned)nav.n_axial, (unsigned)nav.n_rejected);
+    /* the constraint's sigma 5 mm/s at 10 Hz and the axial 2 mm/s at 1 Hz
+     * over 2 min leave well under 1 mm/s */
+    check_near("inclined hole: velocity error removed (m/s)", err, 0.0, 1e-3, 0.0);
+    check_true("inclined hole: updates applied", nav.n_borehole > 1000 && nav.n_axial >= 119);
+  }
+}
+
+int main(void)
+{
+  test_row();
+  test_inclined_hole();
+  return check_failures();
+}
