@@ -95,4 +95,51 @@ bool height_profile::at(double t, double &h)
   return true;
 }
 
+bool depth_log::load(const std::string &path, std::string &err)
+{
+  table t;
+  if (!read_table(path, t, err)) return false;
+  int a, b;
+  if (!need_cols(t, "t_s", "md_m", a, b, err)) return false;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (!t_.empty() && !(t.rows[i][a] > t_.back())) {
+      err = path + ":" + std::to_string(t.line_no[i]) + ": t_s must increase (the depth log goes back in time)";
+      return false;
+    }
+    t_.push_back(t.rows[i][a]);
+    md_.push_back(t.rows[i][b]);
+  }
+  if (t_.size() < 2) {
+    err = path + ":0: a depth log needs at least two rows";
+    return false;
+  }
+  return true;
+}
+
+bool depth_log::md_at(double t, double &md) const
+{
+  if (t < t_.front() || t > t_.back()) return false;
+  std::size_t lo = 0, hi = t_.size() - 1;
+  while (hi - lo > 1) {
+    std::size_t mid = (lo + hi) / 2;
+    if (t_[mid] <= t)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  double f = (t - t_[lo]) / (t_[hi] - t_[lo]);
+  md = md_[lo] + f * (md_[hi] - md_[lo]);
+  return true;
+}
+
+bool depth_log::next_interval(double t, double &t0, double &t1, double &dmd)
+{
+  if (next_ >= t_.size() || t_[next_] > t) return false;
+  t0 = t_[next_ - 1];
+  t1 = t_[next_];
+  dmd = md_[next_] - md_[next_ - 1];
+  ++next_;
+  return true;
+}
+
 }  // namespace bn

@@ -41,5 +41,22 @@ class height_profile {
   std::size_t cur_ = 0;
 };
 
+// A depth log (CSV t_s,md_m): the measured depth of the sensor from the
+// rig's depth tracking or the pipe tally (docs/formats.md).  Times must
+// increase; depth may go back (reaming, tripping).
+class depth_log {
+ public:
+  bool load(const std::string &path, std::string &err);
+  // measured depth at t (linear between rows); false outside the log
+  bool md_at(double t_s, double &md_m) const;
+  // the next depth interval whose end is at or before t: consumes it
+  bool next_interval(double t_s, double &t0, double &t1, double &dmd);
+  std::size_t rows() const { return t_.size(); }
+
+ private:
+  std::vector<double> t_, md_;
+  std::size_t next_ = 1;
+};
+
 }  // namespace bn
 #endif

@@ -18,6 +18,7 @@
 #include "ln200_log.h"
 #include "local_frame.h"
 #include "postprocess.h"
+#include "stations.h"
 #include "table_io.h"
 
 namespace bn {
@@ -71,6 +72,25 @@ const char *const kHelp =
     "                      interpolated linearly (the pipe tally)\n"
     "  --height-sigma M    height aid sigma (m), default 0.05\n"
     "  --predict-rate HZ   filter prediction rate (Hz), default 10\n"
+    "Drilling aids and survey output (docs/drilling.md):\n"
+    "  --depth FILE        depth log CSV t_s,md_m (the sensor's measured depth):\n"
+    "                      the along-hole speed between its rows aids the filter\n"
+    "  --depth-sigma M     1-sigma of one depth reading (m), default 0.02\n"
+    "  --depth-scale-ppm P 1-sigma of the depth scale error (ppm), default 0\n"
+    "  --borehole SIGMA    the borehole constraint: no velocity across the tool\n"
+    "                      axis, 1-sigma SIGMA (m/s) for vibration and hole\n"
+    "                      clearance, at every prediction\n"
+    "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes)\n"
+    "  --stations auto|FILE  survey stations: one per stationary period (auto),\n"
+    "                      or where MD first reaches each md_m of FILE\n"
+    "  --survey-out FILE   the station listing CSV (formats.md)\n"
+    "  --witsml FILE       the stations as a WITSML 1.4.1.1 trajectory\n"
+    "  --tie-on MD,INC,AZI,TVD,N,E  tie-on (m, deg, deg, m, m, m); default: the\n"
+    "                      first station at the origin\n"
+    "  --bit-offset M      sensor-to-bit distance (m): a last row projects the\n"
+    "                      survey to the bit\n"
+    "  --min-station-s S   shortest stationary period that makes a station (s),\n"
+    "                      default 10\n"
     "  --smooth            fixed-interval RTS smoother over the whole run after the\n"
     "                      forward filter; rows and sigmas are the smoothed ones\n"
     "                      (temporary disk: about 5.5 kB per prediction epoch)\n"
@@ -110,7 +130,15 @@ struct options {
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
   bool smooth = false, backward = false;
-  bool filter() const { return zupt != "off" || !height_aid.empty(); }
+  // drilling aids and survey output
+  std::string depth, stations, survey_out, witsml;
+  double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
+  double lever[3] = {0, 0, 0}, min_station_s = 10.0;
+  tie_on tie;
+  bool filter() const
+  {
+    return zupt != "off" || !height_aid.empty() || !depth.empty() || borehole_sigma > 0.0;
+  }
 };
 
 int usage_error(const std::string &msg)
@@ -137,6 +165,30 @@ bool number_in(const std::string &opt, const std::string &text, double lo, bool 
     err = opt + ": " + text + " is out of the valid range " + range;
     return false;
   }
+  return true;
+}
+
+// A comma-separated list of exactly n finite numbers.
+bool number_list(const std::string &opt, const std::string &text, std::size_t n, double *out,
+                 std::string &err)
+{
+  std::vector<std::string> parts;
+  std::size_t s0 = 0;
+  for (;;) {
+    std::size_t c = text.find(',', s0);
+    parts.push_back(text.substr(s0, c == std::string::npos ? std::string::npos : c - s0));
+    if (c == std::string::npos) break;
+    s0 = c + 1;
+  }
+  if (parts.size() != n) {
+    err = opt + ": '" + text + "' is not " + std::to_string(n) + " comma-separated numbers";
+    return false;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!parse_double(parts[i].data(), parts[i].data() + parts[i].size(), out[i])) {
+      err = opt + ": '" + parts[i] + "' is not a finite number";
+      return false;
+    }
   return true;
 }
 
@@ -233,6 +285,42 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(o.height_aid) && !o.height_aid.empty();
     } else if (a == "--height-sigma") {
       ok = value(v) && number_in(a, v, 0, true, 1e4, false, "m", o.height_sigma, err);
+    } else if (a == "--depth") {
+      ok = value(o.depth) && !o.depth.empty();
+    } else if (a == "--depth-sigma") {
+      ok = value(v) && number_in(a, v, 0, true, 100, false, "m", o.depth_sigma, err);
+    } else if (a == "--depth-scale-ppm") {
+      ok = value(v) && number_in(a, v, 0, false, 1e5, false, "ppm", o.depth_scale_ppm, err);
+    } else if (a == "--borehole") {
+      ok = value(v) && number_in(a, v, 0, true, 10, false, "m/s", o.borehole_sigma, err);
+    } else if (a == "--lever-arm") {
+      ok = value(v) && number_list(a, v, 3, o.lever, err);
+    } else if (a == "--stations") {
+      ok = value(o.stations) && !o.stations.empty();
+    } else if (a == "--survey-out") {
+      ok = value(o.survey_out) && !o.survey_out.empty();
+    } else if (a == "--witsml") {
+      ok = value(o.witsml) && !o.witsml.empty();
+    } else if (a == "--min-station-s") {
+      ok = value(v) && number_in(a, v, 0, true, 1e6, false, "s", o.min_station_s, err);
+    } else if (a == "--bit-offset") {
+      ok = value(v) && number_in(a, v, 0, false, 1e4, false, "m", o.bit_offset, err);
+    } else if (a == "--tie-on") {
+      double t6[6];
+      ok = value(v) && number_list(a, v, 6, t6, err);
+      if (ok) {
+        o.tie.md_m = t6[0];
+        o.tie.inc_deg = t6[1];
+        o.tie.azi_deg = t6[2];
+        o.tie.tvd_m = t6[3];
+        o.tie.north_m = t6[4];
+        o.tie.east_m = t6[5];
+        o.tie.given = true;
+        if (t6[1] < 0 || t6[1] > 180 || t6[2] < 0 || t6[2] >= 360) {
+          err = "--tie-on: inclination must be in [0, 180] deg and azimuth in [0, 360) deg";
+          ok = false;
+        }
+      }
     } else if (a == "--smooth") {
       ok = flag(o.smooth);
     } else if (a == "--backward-correction") {
@@ -287,6 +375,13 @@ int parse_options(int argc, char **argv, options &o)
     return usage_error("--backward-correction needs ZUPT stations: give --zupt auto|FILE");
   if (o.smooth && o.backward)
     return usage_error("--smooth and --backward-correction are alternatives: give one");
+  if (!o.stations.empty() && (o.depth.empty() || o.survey_out.empty()))
+    return usage_error("--stations needs --depth FILE (measured depth comes from the pipe tally, "
+                       "never from the IMU) and --survey-out FILE");
+  if (o.stations.empty() && (!o.survey_out.empty() || !o.witsml.empty()))
+    return usage_error("--survey-out and --witsml need --stations auto|FILE");
+  if (!o.stations.empty() && o.stations == "auto" && o.zupt == "off")
+    return usage_error("--stations auto takes one station per stationary period: give --zupt auto|FILE");
   if (o.output_rate_hz > 0) {
     double ratio = o.rate_hz / o.output_rate_hz;
     double n = std::round(ratio);
@@ -457,6 +552,44 @@ int cmd_replay(int argc, char **argv)
     return EXIT_DATA;
   }
 
+  depth_log depth;
+  if (!o.depth.empty() && !depth.load(o.depth, aid_err)) {
+    std::fprintf(stderr, "%s\n", aid_err.c_str());
+    return EXIT_DATA;
+  }
+  std::vector<double> station_md;  // --stations FILE
+  if (!o.stations.empty() && o.stations != "auto") {
+    table t;
+    if (!read_table(o.stations, t, aid_err)) {
+      std::fprintf(stderr, "%s\n", aid_err.c_str());
+      return EXIT_DATA;
+    }
+    int c = t.col("md_m");
+    if (c < 0) {
+      std::fprintf(stderr, "%s:1: needs the column md_m\n", o.stations.c_str());
+      return EXIT_DATA;
+    }
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      if (!station_md.empty() && !(t.rows[i][static_cast<std::size_t>(c)] > station_md.back())) {
+        std::fprintf(stderr, "%s:%ld: station depths must increase\n", o.stations.c_str(), t.line_no[i]);
+        return EXIT_DATA;
+      }
+      station_md.push_back(t.rows[i][static_cast<std::size_t>(c)]);
+    }
+  }
+  bn_survey_tool tool;
+  {
+    bn_survey_tool_cfg tc = bn_survey_tool_cfg_default();
+    bn_survey_tool_init(&tool, &tc);
+  }
+  bn_real a_b[3], x_t[3], y_t[3], lever[3];
+  for (int i = 0; i < 3; ++i) {
+    x_t[i] = tool.C_t2b[i][0];
+    y_t[i] = tool.C_t2b[i][1];
+    a_b[i] = tool.C_t2b[i][2];
+    lever[i] = static_cast<bn_real>(o.lever[i]);
+  }
+
   bn_nav nav;
   bn_status st = bn_nav_init(&nav, &ncfg, &x0);
   if (st != BN_OK) {
@@ -541,6 +674,18 @@ int cmd_replay(int argc, char **argv)
     if (o.smooth) smoother.attach(&nav.ekf);
   }
   epoch_t.push_back(reader.t_start());
+  station_builder builder(tool, o.tie, lat0, o.h_m);
+  builder.min_epochs = static_cast<std::size_t>(std::ceil(o.min_station_s * o.predict_hz));
+  std::size_t next_station = 0;
+  double f_acc[3] = {0, 0, 0}, w_acc[3] = {0, 0, 0}, dt_acc = 0;
+  double axial_int = 0, axial_int_t0 = 0;  // integral of the INS speed along the tool axis
+  auto axial_now = [&]() -> double {
+    bn_real q[4], C[3][3], t[3];
+    bn_nav_state_attitude(&nav.mech.x, q);
+    bn_q_to_dcm(q, C);
+    bn_m3_mulv(C, a_b, t);
+    return static_cast<double>(bn_v3_dot(t, nav.mech.x.v_l));
+  };
   auto emit = [&](const nav_row &rw) -> bool {
     if (post) return spool.put(rw);
     rows.make(rw, o.filter(), row);
@@ -561,7 +706,17 @@ int cmd_replay(int argc, char **argv)
       bn_nav_force_stationary(&nav, schedule.stationary(t_mid) ? BN_ZUPT_FORCE_STATIONARY
                                                                : BN_ZUPT_FORCE_MOVING);
     }
+    if (!o.stations.empty()) {
+      bn_sample cs;
+      bn_ekf_compensate(&nav.ekf, &rec.s, &cs);
+      for (int i = 0; i < 3; ++i) {
+        f_acc[i] += static_cast<double>(cs.dv_b[i]);
+        w_acc[i] += static_cast<double>(cs.dtheta_b[i]);
+      }
+      dt_acc += static_cast<double>(cs.dt_s);
+    }
     st = bn_nav_step(&nav, &rec.s);
+    if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
     if (st < 0) {
       std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_nav_step: %s)\n",
                    reader.name().c_str(), rec.line_no, rec.t_s, status_name(st));
@@ -577,6 +732,56 @@ int cmd_replay(int argc, char **argv)
           return fail(EXIT_NAV);
         }
       }
+    }
+    if (!o.depth.empty()) {
+      // along-hole speed: dMD/dt over the depth interval, moved to this
+      // instant with the INS's own change of speed within the interval
+      double t0, t1, dmd;
+      while (depth.next_interval(rec.t_s, t0, t1, dmd)) {
+        double dt_d = t1 - t0;
+        double ins_mean = (axial_int - axial_int_t0) / dt_d;
+        axial_int_t0 = axial_int;
+        double v_meas = dmd / dt_d + (axial_now() - ins_mean);
+        double sd = o.depth_scale_ppm * 1e-6 * std::fabs(dmd);
+        double sig = std::sqrt(2.0 * o.depth_sigma * o.depth_sigma + sd * sd) / dt_d;
+        bn_status as = bn_nav_aid_axial_speed(&nav, a_b, static_cast<bn_real>(v_meas),
+                                              static_cast<bn_real>(sig));
+        if (as < 0) {
+          std::fprintf(stderr, "%s:%ld: depth update failed at t_s = %.6f (%s)\n",
+                       reader.name().c_str(), rec.line_no, rec.t_s, status_name(as));
+          return fail(EXIT_NAV);
+        }
+      }
+    }
+    if (ncfg.filter && nav.since_predict == 0 && o.borehole_sigma > 0.0) {
+      bn_status bs = bn_nav_aid_borehole(&nav, x_t, y_t, lever, static_cast<bn_real>(o.borehole_sigma));
+      if (bs < 0) {
+        std::fprintf(stderr, "%s:%ld: borehole update failed at t_s = %.6f (%s)\n",
+                     reader.name().c_str(), rec.line_no, rec.t_s, status_name(bs));
+        return fail(EXIT_NAV);
+      }
+    }
+    if (ncfg.filter && nav.since_predict == 0 && !o.stations.empty()) {
+      double md = 0.0, ins[3];
+      bool have_md = depth.md_at(rec.t_s, md);
+      nav_row cur = capture(rec.t_s, nav, 0);
+      lf.enu(cur.lat_rad * 180.0 / 3.14159265358979323846, cur.lon_rad * 180.0 / 3.14159265358979323846,
+             cur.h_m, ins[0], ins[1], ins[2]);
+      if (have_md) {
+        if (o.stations == "auto") {
+          builder.epoch(rec.t_s, (nav.flags & BN_NAV_STATIONARY) != 0, nav, md, ins, f_acc, w_acc, dt_acc);
+        } else if (next_station < station_md.size() && md >= station_md[next_station]) {
+          double fm[3], wm[3];
+          for (int i = 0; i < 3; ++i) {
+            fm[i] = f_acc[i] / dt_acc;
+            wm[i] = w_acc[i] / dt_acc;
+          }
+          builder.station_now(rec.t_s, nav, md, ins, fm, wm);
+          while (next_station < station_md.size() && md >= station_md[next_station]) ++next_station;
+        }
+      }
+      for (int i = 0; i < 3; ++i) f_acc[i] = w_acc[i] = 0.0;
+      dt_acc = 0.0;
     }
     if (ncfg.filter && nav.since_predict == 0) {  // a filter epoch ended here
       epoch_t.push_back(rec.t_s);
@@ -647,6 +852,34 @@ int cmd_replay(int argc, char **argv)
                    stations.intervals().size());
   }
 
+  if (!o.stations.empty()) {
+    if (o.stations == "auto") {
+      double z3[3] = {0, 0, 0};
+      builder.epoch(0.0, false, nav, 0.0, z3, z3, z3, 0.0);  // close an open station
+    }
+    builder.finish(o.bit_offset);
+    auto write_file = [&](const std::string &path, bool xml) -> bool {
+      std::string tmp = path + ".part";
+      std::FILE *sf = std::fopen(tmp.c_str(), "wb");
+      if (!sf) return false;
+      if (xml)
+        write_witsml(sf, builder.stations(), o.tie, o.log);
+      else
+        write_station_listing(sf, builder.stations());
+      bool ok = std::fflush(sf) == 0 && !std::ferror(sf);
+      ok = (std::fclose(sf) == 0) && ok;
+      if (ok) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
+      if (!ok) std::remove(tmp.c_str());
+      return ok;
+    };
+    if (!write_file(o.survey_out, false) || (!o.witsml.empty() && !write_file(o.witsml, true))) {
+      std::fprintf(stderr, "borenav replay: cannot write the survey output: %s\n", std::strerror(errno));
+      return fail(EXIT_IO);
+    }
+    std::fprintf(stderr, "borenav replay: %zu survey stations written to %s%s%s\n",
+                 builder.stations().size(), o.survey_out.c_str(), o.witsml.empty() ? "" : " and ",
+                 o.witsml.c_str());
+  }
   if (reader.gaps() > kMaxGapWarnings)
     std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
                  reader.name().c_str(), reader.gaps(), kMaxGapWarnings);
@@ -673,9 +906,10 @@ int cmd_replay(int argc, char **argv)
   if (o.filter())
     std::fprintf(stderr,
                  "borenav replay: filter: %u predictions, %u ZUPT epochs, %u ZARU, %u height "
-                 "updates, %u scalar updates rejected by their gate\n",
+                 "updates, %u depth, %u borehole, %u scalar updates rejected by their gate\n",
                  static_cast<unsigned>(nav.ekf.n_predict), static_cast<unsigned>(nav.n_zupt),
                  static_cast<unsigned>(nav.n_zaru), static_cast<unsigned>(nav.n_height),
+                 static_cast<unsigned>(nav.n_axial), static_cast<unsigned>(nav.n_borehole),
                  static_cast<unsigned>(nav.ekf.n_reject));
   return EXIT_OK;
 }

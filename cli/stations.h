@@ -1,0 +1,71 @@
+// stations.h: survey stations from an aided replay (docs/drilling.md):
+// one station per stationary period (or at given depths), with drilling
+// angles from the attitude, minimum-curvature TVD/N/E from a tie-on, DLS,
+// G-total and Earth-rate QC, 1-sigma and the horizontal error ellipse from
+// the filter covariance; written as the survey listing CSV (formats.md) and
+// as a WITSML 1.4.1.1 trajectory.
+#ifndef BN_CLI_STATIONS_H
+#define BN_CLI_STATIONS_H
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "borenav/bn_nav.h"
+#include "borenav/bn_survey.h"
+
+namespace bn {
+
+struct survey_station {
+  double t_s, md_m, inc_deg, azi_deg, gtf_deg;
+  double tvd_m, north_m, east_m, dls_deg30m;
+  double g_meas_mps2, dg_mps2, w_meas_dph, dw_dph;  // QC: G-total, Earth-rate total
+  double s_inc_deg, s_azi_deg, s_tvd_m, s_north_m, s_east_m;
+  double ell_major_m, ell_minor_m, ell_azi_deg;  // horizontal 1-sigma ellipse
+  double ins_tvd_m, ins_north_m, ins_east_m;     // the INS position (start's tangent plane)
+  double qc_fail;                                 // bits of bn_survey_qc.fail
+  double bit;                                     // 1: the projection to the bit
+};
+
+struct tie_on {
+  double md_m = 0, inc_deg = 0, azi_deg = 0, tvd_m = 0, north_m = 0, east_m = 0;
+  bool given = false;
+};
+
+// Collects stations during the replay.
+class station_builder {
+ public:
+  station_builder(const bn_survey_tool &tool, const tie_on &tie, double lat0_rad, double h0_m);
+  // one call per filter epoch: stationary or not, the compensated sample
+  // means since the last call (f, w over dt_sum); md_m at this time.
+  // Returns true when a station was closed at the previous epoch.
+  void epoch(double t_s, bool stationary, const bn_nav &nav, double md_m, double ins_enu[3],
+             const double f_sum_mps[3], const double w_sum_rad[3], double dt_sum_s);
+  // force a station now (given depths)
+  void station_now(double t_s, const bn_nav &nav, double md_m, double ins_enu[3],
+                   const double f_mean[3], const double w_mean[3]);
+  void finish(double bit_offset_m);
+  const std::vector<survey_station> &stations() const { return st_; }
+  std::size_t min_epochs = 10;  // shortest stationary period that makes a station
+
+ private:
+  void close(const bn_nav &nav);
+  bn_survey_tool tool_;
+  tie_on tie_;
+  double lat0_, h0_;
+  bool in_ = false;
+  std::size_t n_in_ = 0;
+  double t_last_ = 0, md_last_ = 0, ins_last_[3] = {0, 0, 0};
+  double fs_[3] = {0, 0, 0}, ws_[3] = {0, 0, 0}, ts_ = 0;
+  bn_nav snap_;  // the nav at the last stationary epoch
+  std::vector<survey_station> st_;
+};
+
+// The listing CSV (formats.md, "Survey listing from a replay").
+void write_station_listing(std::FILE *f, const std::vector<survey_station> &st);
+// WITSML 1.4.1.1 trajectory XML.
+void write_witsml(std::FILE *f, const std::vector<survey_station> &st, const tie_on &tie,
+                  const std::string &name);
+
+}  // namespace bn
+#endif
