@@ -10,6 +10,7 @@ namespace bn {
 enum exit_code { EXIT_OK = 0, EXIT_DATA = 1, EXIT_USAGE = 2, EXIT_IO = 3, EXIT_NAV = 4 };
 
 // one declaration per subcommand (main.cpp's table lists them)
+int cmd_simulate(int argc, char **argv);  // simulate.cpp
 
 }  // namespace bn
 #endif

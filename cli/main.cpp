@@ -18,6 +18,7 @@ struct command {
 const command commands[] = {
   /* one line per subcommand, kept in this order */
   {"help", cmd_help, "list the commands"},
+  {"simulate", bn::cmd_simulate, "simulate an error-free IMU log, its truth and depth log"},
 };
 
 void usage(FILE *f)

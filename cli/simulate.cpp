@@ -1,0 +1,346 @@
+// simulate.cpp: `borenav simulate`, the error-free IMU simulator
+// (docs/simulator.md; formats in docs/formats.md).
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "scenario.h"
+#include "sim_sensor.h"
+#include "table_io.h"
+
+namespace bn {
+
+namespace {
+
+const double kPi = 3.14159265358979323846, kDeg = kPi / 180.0;
+
+const char *kUsage =
+    "usage: borenav simulate SCENARIO [options]\n"
+    "       borenav simulate --preset NAME [options]\n"
+    "Simulates an error-free IMU over a motion (a scenario file or a named preset):\n"
+    "the LN-200 text log of exact angular and velocity increments, the true\n"
+    "trajectory and the rig's depth log.  Deterministic; memory does not grow\n"
+    "with the run's length.\n"
+    "options:\n"
+    "  --preset NAME       a built-in scenario (--list-presets lists them)\n"
+    "  --list-presets      print the preset names and exit\n"
+    "  --print-scenario    print the scenario text of --preset NAME and exit\n"
+    "  --imu MODEL         ideal (the only model so far; ln200 and a file come\n"
+    "                      with the error model)\n"
+    "  --seed N            noise seed (unsigned integer; unused by --imu ideal)\n"
+    "  -o LOG              the LN-200 log (default stdout)\n"
+    "  --rate HZ           log rate (Hz), overriding the scenario's log_rate_hz;\n"
+    "                      at most the sensor's rate_hz\n"
+    "  --form F            increments (dtheta rad, dv m/s per sample) or rates\n"
+    "                      (averaged rad/s and m/s^2, the thesis's six columns);\n"
+    "                      default increments at the sensor rate, rates below it\n"
+    "  --time-column       a leading t_s column (s, the end of each interval)\n"
+    "  --truth FILE        true trajectory CSV at the log's rate: t_s, lat_deg,\n"
+    "                      lon_deg, h_m, east_m, north_m, up_m (m from the start in\n"
+    "                      its tangent plane), ve/vn/vu_mps, pitch/roll/azimuth_deg,\n"
+    "                      md_m, inc_deg, azi_deg, gtf_deg, stationary (1 = at rest)\n"
+    "  --truth-rate HZ     write the truth at this rate instead (divides the log rate)\n"
+    "  --depth FILE        depth log CSV t_s,md_m (measured depth of the sensor)\n"
+    "  --depth-rate HZ     depth log rate (default 1 Hz, or the log rate if lower)\n"
+    "A scenario that rotates the tool faster than 10 rpm is written at the sensor\n"
+    "rate only: averaging a rotating tool to a lower rate destroys its signal.\n"
+    "Exit codes: 0 ok, 1 bad scenario, 2 bad usage, 3 I/O error.\n";
+
+struct output {
+  std::string path;
+  std::FILE *f = nullptr;
+  bool open(const std::string &p)
+  {
+    path = p;
+    if (p.empty() || p == "-") {
+      f = stdout;
+      return true;
+    }
+    f = std::fopen((p + ".part").c_str(), "wb");
+    return f != nullptr;
+  }
+  bool close()
+  {
+    if (!f) return true;
+    bool ok = std::fflush(f) == 0 && !std::ferror(f);
+    if (f == stdout) return ok;
+    ok = (std::fclose(f) == 0) && ok;
+    f = nullptr;
+    if (ok) ok = std::rename((path + ".part").c_str(), path.c_str()) == 0;
+    if (!ok) std::remove((path + ".part").c_str());
+    return ok;
+  }
+  void abandon()
+  {
+    if (f && f != stdout) {
+      std::fclose(f);
+      std::remove((path + ".part").c_str());
+    }
+    f = nullptr;
+  }
+};
+
+bool parse_pos(const char *s, double &v)
+{
+  return parse_double(s, s + std::strlen(s), v) && v > 0.0;
+}
+
+// n such that a / b = n (integer within 1e-9), or 0
+long ratio(double a, double b)
+{
+  double r = a / b, n = std::round(r);
+  return (n >= 1.0 && std::fabs(r - n) < 1e-9 * n) ? static_cast<long>(n) : 0;
+}
+
+}  // namespace
+
+int cmd_simulate(int argc, char **argv)
+{
+  std::string scen_path, preset, imu = "ideal", log_path, truth_path, depth_path, form;
+  double rate = 0, truth_rate = 0, depth_rate = 0;
+  bool time_col = false, print = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto val = [&](const char *opt) -> const char * {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "borenav simulate: %s needs a value\n", opt);
+        return nullptr;
+      }
+      return argv[++i];
+    };
+    const char *v = nullptr;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return EXIT_OK;
+    } else if (a == "--list-presets") {
+      for (const sim::preset_info &p : sim::presets())
+        std::printf("%-10s %s\n", p.name, p.summary);
+      return EXIT_OK;
+    } else if (a == "--print-scenario") {
+      print = true;
+    } else if (a == "--time-column") {
+      time_col = true;
+    } else if (a == "--preset" || a == "--imu" || a == "--seed" || a == "-o" || a == "--rate" ||
+               a == "--form" || a == "--truth" || a == "--truth-rate" || a == "--depth" ||
+               a == "--depth-rate") {
+      if (!(v = val(a.c_str()))) return EXIT_USAGE;
+      double x = 0;
+      bool num = a == "--rate" || a == "--truth-rate" || a == "--depth-rate";
+      if (num && !parse_pos(v, x)) {
+        std::fprintf(stderr, "borenav simulate: %s '%s': expected a positive number (Hz)\n",
+                     a.c_str(), v);
+        return EXIT_USAGE;
+      }
+      if (a == "--preset") preset = v;
+      else if (a == "--imu") imu = v;
+      else if (a == "--seed") {
+        char *end = nullptr;
+        errno = 0;
+        unsigned long long s = std::strtoull(v, &end, 10);
+        (void)s;
+        if (!*v || *end || errno || v[0] == '-') {
+          std::fprintf(stderr, "borenav simulate: --seed '%s': expected an unsigned integer\n", v);
+          return EXIT_USAGE;
+        }
+      } else if (a == "-o") log_path = v;
+      else if (a == "--rate") rate = x;
+      else if (a == "--form") form = v;
+      else if (a == "--truth") truth_path = v;
+      else if (a == "--truth-rate") truth_rate = x;
+      else if (a == "--depth") depth_path = v;
+      else depth_rate = x;
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      std::fprintf(stderr, "borenav simulate: unknown option '%s' (see --help)\n", a.c_str());
+      return EXIT_USAGE;
+    } else if (scen_path.empty()) {
+      scen_path = a;
+    } else {
+      std::fprintf(stderr, "borenav simulate: more than one scenario given\n");
+      return EXIT_USAGE;
+    }
+  }
+  if (scen_path.empty() == preset.empty()) {
+    std::fprintf(stderr, "borenav simulate: give a scenario file or --preset NAME "
+                         "(borenav simulate --help)\n");
+    return EXIT_USAGE;
+  }
+  const sim::preset_info *pi = nullptr;
+  if (!preset.empty() && !(pi = sim::find_preset(preset))) {
+    std::fprintf(stderr, "borenav simulate: unknown preset '%s' (--list-presets)\n",
+                 preset.c_str());
+    return EXIT_USAGE;
+  }
+  if (print) {
+    if (!pi) {
+      std::fprintf(stderr, "borenav simulate: --print-scenario needs --preset NAME\n");
+      return EXIT_USAGE;
+    }
+    std::fputs(pi->text, stdout);
+    return EXIT_OK;
+  }
+  if (imu != "ideal") {
+    std::fprintf(stderr,
+                 "borenav simulate: --imu %s: only 'ideal' is available so far (the LN-200 "
+                 "error model and IMU specification files come with the error-model issue)\n",
+                 imu.c_str());
+    return EXIT_USAGE;
+  }
+  if (!form.empty() && form != "increments" && form != "rates") {
+    std::fprintf(stderr, "borenav simulate: --form '%s': increments or rates\n", form.c_str());
+    return EXIT_USAGE;
+  }
+
+  sim::scenario sc;
+  std::string err;
+  bool ok = pi ? sim::parse_scenario(pi->text, std::string("preset:") + pi->name, ".", sc, err)
+               : sim::load_scenario(scen_path, sc, err);
+  if (!ok) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    return err.find(":0: cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+  }
+  if (rate > 0) {
+    if (rate > sc.rate_hz * (1 + 1e-12)) {
+      std::fprintf(stderr, "borenav simulate: --rate %g Hz is above the sensor rate %g Hz\n",
+                   rate, sc.rate_hz);
+      return EXIT_USAGE;
+    }
+    sc.log_rate_hz = rate;
+  }
+  const double lr = sc.log_rate_hz;
+  const bool at_sensor_rate = std::fabs(lr - sc.rate_hz) <= 1e-12 * sc.rate_hz;
+  if (sc.traj->has_rotary() && !at_sensor_rate) {
+    std::fprintf(stderr,
+                 "borenav simulate: %s rotates the tool (faster than 10 rpm): its log is "
+                 "written at the sensor rate (%g Hz) only; averaging a rotating tool to %g Hz "
+                 "would destroy the signal (the cross-axial gravity and the rates average "
+                 "out)\n",
+                 sc.name.c_str(), sc.rate_hz, lr);
+    return EXIT_USAGE;
+  }
+  bool rates_form = form.empty() ? !at_sensor_rate : form == "rates";
+  long truth_every = 1, depth_every = 1;
+  if (truth_rate > 0 && !(truth_every = ratio(lr, truth_rate))) {
+    std::fprintf(stderr, "borenav simulate: --truth-rate %g Hz does not divide the log rate %g Hz\n",
+                 truth_rate, lr);
+    return EXIT_USAGE;
+  }
+  if (depth_rate <= 0) depth_rate = lr < 1.0 ? lr : 1.0;
+  if (!(depth_every = ratio(lr, depth_rate))) {
+    std::fprintf(stderr, "borenav simulate: --depth-rate %g Hz does not divide the log rate %g Hz\n",
+                 depth_rate, lr);
+    return EXIT_USAGE;
+  }
+  const long n = static_cast<long>(std::floor(sc.duration_s * lr + 1e-9));
+  if (n < 1) {
+    std::fprintf(stderr, "borenav simulate: %s is shorter than one sample\n", sc.name.c_str());
+    return EXIT_DATA;
+  }
+
+  output olog, otruth, odepth;
+  auto open_fail = [&](output &o, const std::string &p) {
+    std::fprintf(stderr, "borenav simulate: cannot write '%s': %s\n", p.c_str(),
+                 std::strerror(errno));
+    olog.abandon();
+    otruth.abandon();
+    odepth.abandon();
+    (void)o;
+    return EXIT_IO;
+  };
+  if (!olog.open(log_path)) return open_fail(olog, log_path);
+  if (!truth_path.empty() && !otruth.open(truth_path)) return open_fail(otruth, truth_path);
+  if (!depth_path.empty() && !odepth.open(depth_path)) return open_fail(odepth, depth_path);
+  if ((truth_path == "-" || depth_path == "-") && olog.f == stdout) {
+    std::fprintf(stderr, "borenav simulate: only one output may go to stdout\n");
+    olog.abandon(), otruth.abandon(), odepth.abandon();
+    return EXIT_USAGE;
+  }
+
+  std::unique_ptr<sim::imu_model> model(new sim::ideal_imu);
+  sim::sensor sn(*sc.traj, *bn_earth_wgs84(), sc.lat_rad, sc.lon_rad, sc.h_m);
+
+  std::fprintf(olog.f,
+               "# borenav simulate %s: %s, %ld samples at %.17g Hz (sensor %.17g Hz), imu %s\n"
+               "# columns: %s%s\n",
+               BORENAV_VERSION, sc.name.c_str(), n, lr, sc.rate_hz, imu.c_str(),
+               time_col ? "t_s " : "",
+               rates_form ? "wx_radps wy_radps wz_radps fx_mps2 fy_mps2 fz_mps2"
+                          : "dthx_rad dthy_rad dthz_rad dvx_mps dvy_mps dvz_mps");
+
+  std::unique_ptr<table_writer> tw, dw;
+  if (otruth.f) {
+    tw.reset(new table_writer(
+        otruth.f, {{"t_s", 6},        {"lat_deg", 10},   {"lon_deg", 10},    {"h_m", 4},
+                   {"east_m", 4},     {"north_m", 4},    {"up_m", 4},        {"ve_mps", 6},
+                   {"vn_mps", 6},     {"vu_mps", 6},     {"pitch_deg", 7},   {"roll_deg", 7},
+                   {"azimuth_deg", 7}, {"md_m", 4},      {"inc_deg", 7},     {"azi_deg", 7},
+                   {"gtf_deg", 7},    {"stationary", 0}}));
+    tw->header();
+  }
+  if (odepth.f) {
+    dw.reset(new table_writer(odepth.f, {{"t_s", 6}, {"md_m", 4}}));
+    dw->header();
+  }
+  long flagged = 0;
+  auto write_truth = [&](double t) {
+    sim::truth tr;
+    sn.state(t, tr);
+    if (tw) {
+      double p, r, a, inc, azi, gtf;
+      if (sim::euler_from_dcm(tr.C_b2l, 0.06 * kDeg, p, r, a)) ++flagged;
+      sim::drilling_angles(tr.C_b2l, sc.a_b, sc.r_b, inc, azi, gtf);
+      double lon = tr.lon_rad / kDeg;
+      if (lon <= -180.0) lon += 360.0;
+      const double row[18] = {t,         tr.lat_rad / kDeg, lon,       tr.h_m,    tr.enu_m.x,
+                              tr.enu_m.y, tr.enu_m.z,       tr.v_l.x,  tr.v_l.y,  tr.v_l.z,
+                              p / kDeg,  r / kDeg,          a / kDeg,  tr.md_m,   inc / kDeg,
+                              azi / kDeg, gtf / kDeg,       tr.stationary ? 1.0 : 0.0};
+      tw->row(row);
+    }
+    return tr.md_m;
+  };
+  auto write_depth = [&](double t) {
+    sim::truth tr;
+    sn.state(t, tr);
+    const double row[2] = {t, tr.md_m};
+    dw->row(row);
+  };
+  if (tw) write_truth(0.0);
+  if (dw) write_depth(0.0);
+
+  char line[256];
+  for (long k = 1; k <= n; ++k) {
+    double ta = static_cast<double>(k - 1) / lr, tb = static_cast<double>(k) / lr;
+    sim::increments ex, me;
+    sn.integrate(ta, tb, ex);
+    model->measure(ex, me);
+    double s = rates_form ? 1.0 / (tb - ta) : 1.0;
+    int len = 0;
+    if (time_col) len = std::snprintf(line, sizeof line, "%.17g ", tb);
+    std::snprintf(line + len, sizeof line - static_cast<std::size_t>(len),
+                  "%.17g %.17g %.17g %.17g %.17g %.17g\n", me.dtheta_b.x * s, me.dtheta_b.y * s,
+                  me.dtheta_b.z * s, me.dv_b.x * s, me.dv_b.y * s, me.dv_b.z * s);
+    std::fputs(line, olog.f);
+    if (tw && k % truth_every == 0) write_truth(tb);
+    if (dw && k % depth_every == 0) write_depth(tb);
+  }
+  bool wok = olog.close();
+  wok = otruth.close() && wok;
+  wok = odepth.close() && wok;
+  if (!wok) {
+    std::fprintf(stderr, "borenav simulate: write error: %s\n", std::strerror(errno));
+    return EXIT_IO;
+  }
+  if (flagged)
+    std::fprintf(stderr,
+                 "borenav simulate: note: %ld truth rows have pitch within 0.06 deg of +-90 deg "
+                 "(roll set to 0 there, azimuth carries the combined angle)\n",
+                 flagged);
+  return EXIT_OK;
+}
+
+}  // namespace bn
