@@ -539,7 +539,8 @@ const char *kLab =
 const char *kWell =
     "# A short deviated well: vertical to 30 m, kick-off, build at 7.5 deg/30 m\n"
     "# to 15 deg at azimuth 60, hold to 150 m; sliding at 120 m/h with a\n"
-    "# connection every 28.5 m (180 s, toolface indexed by 30 deg); 1 Hz log.\n"
+    "# connection every 28.5 m (180 s, toolface indexed by 30 deg at 2 deg/s);\n"
+    "# 1 Hz log.\n"
     "name = well\n" BN_SITE
     "rate_hz = 400\n"
     "log_rate_hz = 1\n"
@@ -554,6 +555,8 @@ const char *kWell =
     "stand_m = 28.5\n"
     "connection_s = 180\n"
     "index_deg = 30\n"
+    "index_rate_dps = 2\n"
+    "index_ramp_s = 5\n"
     "hold = 120\n"
     "drill = 150\n"
     "hold = 60\n";
