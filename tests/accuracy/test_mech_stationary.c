@@ -73,6 +73,7 @@ static void stationary(double rate_hz, double T)
   char label[96];
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
                    (bn_real)roll, (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
   bn_mech_init(&m, &cfg, &x0);
   stationary_sample(&cfg.earth, rate_hz, pitch, roll, azi, &s);
   for (k = 0; k < n; ++k) {
@@ -101,7 +102,7 @@ static void stationary(double rate_hz, double T)
   snprintf(label, sizeof label, "stationary %g Hz %g s: attitude err rad", rate_hz, T);
   /* float: the attitude follows the float position error through the
    * transport rate: up to 3 m / R = 5e-7 rad (measured 3.9e-7 at 400 Hz,
-   * 1.1e-8 at 1 Hz); the residual rv_lo keeps the per-step rounding of the
+   * 1.1e-8 at 1 Hz); the residual q_lo keeps the per-step rounding of the
    * quaternion out (without it: 1.8e-3 rad).  2e-6 bounds it. */
   check_near(label, att_err(&m, pitch, roll, azi), 0.0, BN_REAL_IS_FLOAT ? 2e-6 : 1e-6, 0.0);
 }
@@ -122,6 +123,7 @@ static void schuler(void)
   cfg.hold_height_m = (bn_real)h0;
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch,
                    (bn_real)roll, (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
   bn_mech_init(&m, &cfg, &x0);
   stationary_sample(&cfg.earth, rate_hz, pitch, roll, azi, &s);
   for (k = 1; k <= n; ++k) {
