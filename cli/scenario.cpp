@@ -538,8 +538,8 @@ const char *kLab =
 
 const char *kWell =
     "# A short deviated well: vertical to 30 m, kick-off, build at 7.5 deg/30 m\n"
-    "# to 15 deg at azimuth 60, hold to 150 m; sliding at 120 m/h with a\n"
-    "# connection every 28.5 m (180 s, toolface indexed by 30 deg at 2 deg/s);\n"
+    "# to 15 deg at azimuth 60, hold to 150 m; sliding at 180 m/h with a\n"
+    "# connection every 28.5 m (120 s, toolface indexed by 30 deg at 2 deg/s);\n"
     "# 1 Hz log.\n"
     "name = well\n" BN_SITE
     "rate_hz = 400\n"
@@ -550,10 +550,10 @@ const char *kWell =
     "station = 30, 0, 60\n"
     "station = 90, 15, 60\n"
     "station = 150, 15, 60\n"
-    "rop_mph = 120\n"
+    "rop_mph = 180\n"
     "rop_ramp_s = 10\n"
     "stand_m = 28.5\n"
-    "connection_s = 180\n"
+    "connection_s = 120\n"
     "index_deg = 30\n"
     "index_rate_dps = 2\n"
     "index_ramp_s = 5\n"
@@ -572,13 +572,13 @@ const char *kRotary =
     "station = 1100, 30, 120\n"
     "gtf_deg = 45\n"
     "rop_mph = 30\n"
-    "rop_ramp_s = 2\n"
+    "rop_ramp_s = 1\n"
     "rpm = 120\n"
-    "rpm_ramp_s = 2\n"
+    "rpm_ramp_s = 1\n"
     "stand_m = 0\n"
-    "hold = 2\n"
-    "drill = 1000.05\n"
-    "hold = 2\n";
+    "hold = 1\n"
+    "drill = 1000.03\n"
+    "hold = 1\n";
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "borenav/bn_survey.h"
+
 namespace bn {
 namespace sim {
 
@@ -246,7 +248,9 @@ bool trajectory::set_path(const std::vector<station> &st, const vec3 &a_b, const
     Ct2b.m[0][j] = cb[j].x, Ct2b.m[1][j] = cb[j].y, Ct2b.m[2][j] = cb[j].z;
   }
   mat3 C = mul(Ct2w, transpose(Ct2b));
-  vec3 p{};
+  // station positions by minimum curvature (bn_survey.h, double), the
+  // survey listing's TVD/north/east: w is (east, north, -TVD) from station 1
+  bn_survey_station_d s1{st[0].md_m, st[0].inc_rad, st[0].azi_rad, 0.0, 0.0, 0.0};
   md_ = profile(st[0].md_m);
   if (st.size() == 1) {
     arc A;
@@ -270,10 +274,15 @@ bool trajectory::set_path(const std::vector<station> &st, const vec3 &a_b, const
       if (err) *err = "station " + std::to_string(i + 2) + ": direction reverses (no unique arc)";
       return false;
     }
+    bn_survey_station_d s2{st[i + 1].md_m, st[i + 1].inc_rad, st[i + 1].azi_rad, 0, 0, 0};
+    if (bn_survey_next_d(&s1, &s2, nullptr) != BN_OK) {
+      if (err) *err = "station " + std::to_string(i + 2) + ": no minimum-curvature course";
+      return false;
+    }
     arc A;
     A.md0 = st[i].md_m;
     A.md1 = st[i + 1].md_m;
-    A.p0 = p;
+    A.p0 = {s1.east_m, s1.north_m, -s1.tvd_m};
     A.t0 = t1;
     A.C0 = C;
     if (beta > 1e-12) {
@@ -281,9 +290,8 @@ bool trajectory::set_path(const std::vector<station> &st, const vec3 &a_b, const
       A.n0 = unit(sub(t2, scale(t1, std::cos(beta))));
       A.b = unit(cross(t1, A.n0));
     }
-    vec3 tt, nn;
-    arc_point(A, L, p, tt, nn);
     C = mul(rotation(A.b, beta), C);
+    s1 = s2;
     arcs_.push_back(A);
   }
   if (arcs_.empty()) {

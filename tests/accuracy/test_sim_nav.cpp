@@ -163,17 +163,21 @@ int main()
   // float mechanization keeps attitude to about 1e-6 rad
   // (docs/mechanization.md); the 1 Hz discretisation of the double build
   // below comes on top for the lab and the well.
-  const limits rest{1.0, 1.0, 2e-3, 5e-6};
-  const limits lab{1.0, 1.0, 1e-2, 1e-5};
-  // The well is the exception: over its 5640 steps the float mechanization's
-  // attitude drifts to 2.2e-5 rad (measured; 1.1e-5 at 10 Hz, 1e-7 for the
-  // 20 min at rest), and that tilt moves the position by 45 m (Schuler):
-  // the tool turns by 1.5e-4 rad per 1 Hz step in the build, above
-  // BN_MECH_FOLD_RAD, so each step lands in the float quaternion directly.
-  // A finding for the float mechanization (docs/simulator.md), pinned here
-  // at 1.5x the measured values so that a regression shows.
-  const limits well{68.0, 1e-2, 0.033, 3.3e-5};
-  const limits rotary{0.003, 3e-4, 4e-4, 3e-5};
+  // Measured at rest: up to 6 cm horizontal, 0.82 m vertical (with g along
+  // a horizontal body axis the vertical dv's rounding is a bias of about
+  // half an ulp of 9.8 m/s per second, amplified by the free vertical
+  // channel), 1.8e-3 m/s, 1e-7 rad; the lab run 6.9 cm, 4.4 cm, 4.9e-3 m/s,
+  // 8.6e-7 rad.  Limits about 1.5x.
+  const limits rest{0.1, 1.2, 2.7e-3, 1.6e-7};
+  const limits lab{0.1, 0.07, 7.5e-3, 1.3e-6};
+  // The well over 64 min: measured 0.52 m, 1.4 mm/s, 3.7e-7 rad at 1 Hz; a
+  // tilt of 3.7e-7 rad has a Schuler amplitude of R * 3.7e-7 = 2.4 m, so the
+  // position follows from the float attitude.  (At 10 Hz the float attitude
+  // drifts further, to 2.7e-6 rad and 10 m: more steps, each rounded; a
+  // finding for the float mechanization, docs/simulator.md.)  Limits 1.5x.
+  const limits well{0.8, 1e-2, 2.2e-3, 5.6e-7};
+  // rotary: measured 0.17 mm, 53 um, 8.1e-5 m/s, 3.1e-6 rad; limits 2x
+  const limits rotary{3.5e-4, 1.1e-4, 1.7e-4, 6.3e-6};
 #else
   // double, at rest (1 Hz, 20 min): the readings are constant and exact;
   // what remains is rounding in the mechanization: measured 6e-8 m,
@@ -186,14 +190,15 @@ int main()
   // position: measured 4.4 cm horizontal, 15 cm vertical (free vertical
   // channel), 4.9 mm/s.  Limits: 1.5x that.
   const limits lab{0.07, 0.22, 7.5e-3, 1e-6};
-  // the well at 1 Hz (94 min), true height imposed: sliding at 120 m/h
+  // the well at 1 Hz (64 min), true height imposed: sliding at 180 m/h
   // through a 7.5 deg/30 m build, 5 connections with 30 deg toolface
-  // indexing at 2 deg/s: measured 0.28 m, 1.2 mm/s, 6.4e-8 rad (a tilt of
-  // 6.4e-8 rad has a Schuler amplitude of R * 6.4e-8 = 0.4 m).  Limits 1.5x.
-  const limits well{0.42, 1e-6, 1.8e-3, 1e-7};
-  // the rotary section at 400 Hz (14 s, 120 rpm, 2 cm lever arm, 3.2 m/s^2
-  // centripetal): measured 6 um, 7e-7 m/s, 5e-10 rad; limits 1e-4 m,
-  // 1e-5 m/s, 1e-8 rad.
+  // indexing at 2 deg/s: measured 0.35 m, 1.2 mm/s, 7.8e-8 rad (a tilt of
+  // 7.8e-8 rad has a Schuler amplitude of R * 7.8e-8 = 0.5 m).  Limits 1.5x.
+  const limits well{0.52, 1e-6, 1.8e-3, 1.2e-7};
+  // the rotary section at 400 Hz (8.6 s, 120 rpm, 2 cm lever arm, 3.2 m/s^2
+  // centripetal, whose 0.25 m/s tangential velocity the navigator must
+  // follow): measured 3.7 um, 6e-7 m/s, 2.7e-10 rad; limits 1e-4 m,
+  // 1e-5 m/s, 1e-8 rad (a missing lever-arm term would be centimetres).
   const limits rotary{1e-4, 1e-4, 1e-5, 1e-8};
 #endif
   for (const char *p : {"static", "cal-xup", "cal-xdown", "cal-yup", "cal-ydown", "cal-zup",

@@ -107,3 +107,4 @@ add_test(NAME cli.simulate.deterministic
          COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:borenav_cli> -DDIR=${bn_sim_dir}
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/sim_same.cmake)
 set_tests_properties(cli.simulate.deterministic PROPERTIES LABELS cli)
+target_link_libraries(test_sim_plan PRIVATE bn_host)

@@ -1,0 +1,90 @@
+// test_sim_plan: the simulator's well path against the drilling geometry of
+// the core (bn_survey.h), which it uses for the stations and reimplements
+// only for the points between them (it needs the arc's derivatives).
+//
+//  1. Position and direction at every metre of a plan with builds, turns
+//     and a drop against bn_survey_interp_d() (minimum curvature's inverse):
+//     the same circular arc, so they agree to rounding (limit 1e-9 m on a
+//     1 km well, 1e-11 rad).
+//  2. The truth's drilling angles (sim::drilling_angles, double) against
+//     bn_survey_angles_from_dcm() on the simulated attitude: the same
+//     definitions (conventions.md); limit 1e-12 rad in double, 2e-6 rad in
+//     float (the core function's float rounding, away from vertical).
+//  3. The attitude follows the hole: the tool axis C_b2w a_b is the path's
+//     tangent at every point (1e-12).
+#include <cmath>
+#include <cstdio>
+
+#include "borenav/bn_survey.h"
+#include "check.h"
+#include "scenario.h"
+#include "sim_sensor.h"
+
+using namespace bn::sim;
+
+int main()
+{
+  const double kPi = 3.14159265358979323846, d = kPi / 180.0;
+  const std::vector<station> st = {{0, 0, 0},          {200, 0, 0},        {500, 30 * d, 45 * d},
+                                   {700, 30 * d, 45 * d}, {900, 60 * d, 120 * d},
+                                   {1000, 50 * d, 100 * d}};
+  trajectory tr;
+  std::string err;
+  const vec3 a_b{0, 0, -1}, r_b{0, 1, 0};
+  if (!check_true("set_path", tr.set_path(st, a_b, r_b, 30 * d, 45 * d, &err))) {
+    std::printf("%s\n", err.c_str());
+    return check_failures();
+  }
+  const double rate = 1.0;  // m/s
+  tr.md().append(1000.0, rate, rate);
+  tr.finish(1000.0);
+  bn_survey_station_d s[6];
+  s[0] = {st[0].md_m, st[0].inc_rad, st[0].azi_rad, 0, 0, 0};
+  for (int i = 1; i < 6; ++i) {
+    s[i] = {st[i].md_m, st[i].inc_rad, st[i].azi_rad, 0, 0, 0};
+    bn_survey_next_d(&s[i - 1], &s[i], nullptr);
+  }
+  bn_survey_tool_cfg tc = bn_survey_tool_cfg_default();
+  bn_survey_tool tool;
+  bn_survey_tool_init(&tool, &tc);
+  double ep = 0, et = 0, ea = 0, eaxis = 0;
+  int k = 0;
+  for (double md = 0.0; md < 1000.0; md += 1.0) {  // (at 1000 the motion has stopped)
+    while (k < 4 && md > s[k + 1].md_m) ++k;
+    bn_survey_station_d p;
+    bn_survey_interp_d(&s[k], &s[k + 1], md, &p);
+    kinematics km;
+    tr.eval(md / rate, km);
+    vec3 want{p.east_m, p.north_m, -p.tvd_m};
+    ep = std::fmax(ep, norm(sub(km.p_w, want)));
+    vec3 tw{std::sin(p.inc_rad) * std::sin(p.azi_rad), std::sin(p.inc_rad) * std::cos(p.azi_rad),
+            -std::cos(p.inc_rad)};
+    vec3 tan = unit(km.v_w);
+    et = std::fmax(et, norm(sub(tan, tw)));
+    eaxis = std::fmax(eaxis, norm(sub(mul(km.C_b2w, a_b), tan)));
+    // drilling angles: w is the start's tangent frame; the comparison needs
+    // only one attitude, so use C_b2w as if it were C_b2l
+    double inc, azi, gtf;
+    drilling_angles(km.C_b2w, a_b, r_b, inc, azi, gtf);
+    bn_real C[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) C[i][j] = static_cast<bn_real>(km.C_b2w.m[i][j]);
+    bn_survey_angles a;
+    bn_survey_angles_from_dcm(&tool, C, &a);
+    double e = std::fabs(inc - static_cast<double>(a.inc_rad));
+    if (!(a.flags & BN_SURVEY_AZI_UNDEF) && inc > 1e-3)
+      e = std::fmax(e, std::fabs(std::remainder(azi - static_cast<double>(a.azi_rad), 2 * kPi)));
+    if (!(a.flags & BN_SURVEY_GTF_UNDEF) && inc > 1e-3)
+      e = std::fmax(e, std::fabs(std::remainder(gtf - static_cast<double>(a.gtf_rad), 2 * kPi)));
+    ea = std::fmax(ea, e);
+  }
+  check_near("path position vs bn_survey_interp_d (m)", ep, 0.0, 1e-9, 0.0);
+  check_near("path direction vs bn_survey_interp_d", et, 0.0, 1e-11, 0.0);
+  check_near("tool axis along the path", eaxis, 0.0, 1e-12, 0.0);
+#if BN_REAL_IS_FLOAT
+  check_near("drilling angles vs bn_survey_angles_from_dcm (rad)", ea, 0.0, 2e-6, 0.0);
+#else
+  check_near("drilling angles vs bn_survey_angles_from_dcm (rad)", ea, 0.0, 1e-12, 0.0);
+#endif
+  return check_failures();
+}
