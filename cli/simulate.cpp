@@ -1,6 +1,7 @@
 // simulate.cpp: `borenav simulate`, the error-free IMU simulator
 // (docs/simulator.md; formats in docs/formats.md).
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -312,19 +313,29 @@ int cmd_simulate(int argc, char **argv)
   if (tw) write_truth(0.0);
   if (dw) write_depth(0.0);
 
+  // shortest round-trip decimal form of each number (std::to_chars): the log
+  // holds the simulator's doubles exactly, in as few digits as that takes
   char line[256];
+  auto put = [&line](std::size_t pos, double v, char sep) {
+    std::to_chars_result r = std::to_chars(line + pos, line + sizeof line - 2, v);
+    *r.ptr = sep;
+    return static_cast<std::size_t>(r.ptr - line) + 1;
+  };
   for (long k = 1; k <= n; ++k) {
     double ta = static_cast<double>(k - 1) / lr, tb = static_cast<double>(k) / lr;
     sim::increments ex, me;
     sn.integrate(ta, tb, ex);
     model->measure(ex, me);
     double s = rates_form ? 1.0 / (tb - ta) : 1.0;
-    int len = 0;
-    if (time_col) len = std::snprintf(line, sizeof line, "%.17g ", tb);
-    std::snprintf(line + len, sizeof line - static_cast<std::size_t>(len),
-                  "%.17g %.17g %.17g %.17g %.17g %.17g\n", me.dtheta_b.x * s, me.dtheta_b.y * s,
-                  me.dtheta_b.z * s, me.dv_b.x * s, me.dv_b.y * s, me.dv_b.z * s);
-    std::fputs(line, olog.f);
+    std::size_t len = 0;
+    if (time_col) len = put(len, tb, ' ');
+    len = put(len, me.dtheta_b.x * s, ' ');
+    len = put(len, me.dtheta_b.y * s, ' ');
+    len = put(len, me.dtheta_b.z * s, ' ');
+    len = put(len, me.dv_b.x * s, ' ');
+    len = put(len, me.dv_b.y * s, ' ');
+    len = put(len, me.dv_b.z * s, '\n');
+    std::fwrite(line, 1, len, olog.f);
     if (tw && k % truth_every == 0) write_truth(tb);
     if (dw && k % depth_every == 0) write_depth(tb);
   }

@@ -108,3 +108,36 @@ add_test(NAME cli.simulate.deterministic
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/sim_same.cmake)
 set_tests_properties(cli.simulate.deterministic PROPERTIES LABELS cli)
 target_link_libraries(test_sim_plan PRIVATE bn_host)
+cmake_language(DEFER CALL target_link_libraries bench_sim PRIVATE bn_host)
+
+# ---- the datasets in data/sim ----------------------------------------------
+# `cmake --build B --target sim-data` regenerates them from their scenario
+# files (data/README.md); commit a regeneration only with its reason.  The
+# tests below regenerate each truth in the build tree and compare it with the
+# committed one at 2 units of every printed decimal, so a change of the
+# simulator's motion or Earth model shows up here.
+set(bn_sim_data ${PROJECT_SOURCE_DIR}/data/sim)
+set(bn_sim_data_sets "static|1hz" "lab|1hz" "well|1hz" "rotary|400hz")
+set(bn_regen_cmds "")
+foreach(ds IN LISTS bn_sim_data_sets)
+  string(REPLACE "|" ";" f "${ds}")
+  list(GET f 0 nm)
+  list(GET f 1 rt)
+  set(base ${nm}_${rt})
+  set(extra "")
+  if(nm STREQUAL "well")
+    set(extra --depth ${bn_sim_data}/${base}_depth.csv)
+  elseif(nm STREQUAL "rotary")
+    set(extra --time-column --depth ${bn_sim_data}/${base}_depth.csv)
+  endif()
+  list(APPEND bn_regen_cmds COMMAND borenav_cli simulate ${bn_sim_data}/${nm}.scn
+       -o ${bn_sim_data}/${base}.log --truth ${bn_sim_data}/${base}_truth.csv ${extra})
+  add_test(NAME cli.simulate.data_${nm}
+           COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:borenav_cli> -DCMP=$<TARGET_FILE:truth_compare>
+                   -DSCN=${bn_sim_data}/${nm}.scn -DWANT=${bn_sim_data}/${base}_truth.csv
+                   -DOUT=${bn_sim_dir}/data_${base}_truth.csv
+                   -P ${CMAKE_CURRENT_LIST_DIR}/scripts/sim_data.cmake)
+  set_tests_properties(cli.simulate.data_${nm} PROPERTIES LABELS cli)
+endforeach()
+add_custom_target(sim-data ${bn_regen_cmds}
+                  COMMENT "regenerating data/sim from its scenario files" VERBATIM)

@@ -5,9 +5,9 @@
 //   truth_compare NAV TRUTH COL=TOL [COL=TOL ...]
 //
 // Rows are matched by t_s (equal to 1e-6 s, the printed resolution); every
-// NAV row must have a TRUTH row.  Angle columns containing "azimuth" or
-// "roll" are compared modulo 360 deg.  Prints each column's largest
+// NAV row must have a TRUTH row.  Prints each column's largest
 // difference and where; exits 0 only when all are within tolerance.
+// (Angles named *azi*, *roll* or *gtf* wrap at 360 deg.)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -49,8 +49,9 @@ int main(int argc, char **argv)
       std::fprintf(stderr, "truth_compare: column %s missing\n", name.c_str());
       return 2;
     }
-    const bool wrap = name.find("azimuth") != std::string::npos ||
-                      name.find("roll") != std::string::npos;
+    const bool wrap = name.find("azi") != std::string::npos ||
+                      name.find("roll") != std::string::npos ||
+                      name.find("gtf") != std::string::npos;
     double worst = 0, at = 0;
     std::size_t j = 0;
     for (const std::vector<double> &r : nav.rows) {
