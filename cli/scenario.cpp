@@ -88,6 +88,7 @@ class parser {
   double index_rad_ = 0.0, index_rate_rps_ = 10.0 * kDeg, index_ramp_s_ = 1.0;
   double rotate_ramp_s_ = 1.0;
   double next_conn_m_ = NAN;
+  std::vector<double> conn_list_;  // connections_m: explicit connection depths
   double T_ = 0.0;
   body_segment *body_ = nullptr;
   // geometry
@@ -275,7 +276,17 @@ bool parser::drill_to(const entry &e, double md_to)
   while (tr.md().end_value() < md_to - 1e-12) {
     double stop = md_to;
     bool conn = false;
-    if (stand_m_ > 0.0) {
+    if (!conn_list_.empty()) {
+      double here = tr.md().end_value();
+      for (double c : conn_list_)
+        if (c > here + 1e-9) {
+          if (c <= md_to + 1e-9) {
+            stop = std::min(c, md_to);
+            conn = true;
+          }
+          break;
+        }
+    } else if (stand_m_ > 0.0) {
       while (next_conn_m_ <= tr.md().end_value() + 1e-9) next_conn_m_ += stand_m_;
       if (next_conn_m_ <= md_to + 1e-9) {
         stop = std::min(next_conn_m_, md_to);
@@ -285,7 +296,7 @@ bool parser::drill_to(const entry &e, double md_to)
     stretch(stop);
     if (conn) {
       connection();
-      next_conn_m_ += stand_m_;
+      if (conn_list_.empty()) next_conn_m_ += stand_m_;
     }
   }
   return true;
@@ -320,6 +331,18 @@ bool parser::step(const entry &e)
     if (!numbers(e, 1, &v)) return false;
     first_conn_m_ = v;
     next_conn_m_ = v;
+    return true;
+  }
+  if (k == "connections_m") {
+    std::vector<std::string> p = split_commas(e.value);
+    conn_list_.clear();
+    for (const std::string &x : p) {
+      if (!parse_double(x.data(), x.data() + x.size(), v))
+        return fail(e.line, "'connections_m': '" + x + "' is not a finite number");
+      if (!conn_list_.empty() && !(v > conn_list_.back()))
+        return fail(e.line, "'connections_m': depths must increase");
+      conn_list_.push_back(v);
+    }
     return true;
   }
   if (k == "connection_s") return number(e, connection_s_, 0.0, 1e6, false, "s");

@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 
+#include <sys/stat.h>
+
 #include "commands.h"
 #include "scenario.h"
 #include "sim_sensor.h"
@@ -55,12 +57,19 @@ const char *kUsage =
 struct output {
   std::string path;
   std::FILE *f = nullptr;
+  bool direct = false;
   bool open(const std::string &p)
   {
     path = p;
     if (p.empty() || p == "-") {
       f = stdout;
       return true;
+    }
+    struct stat st;
+    if (stat(p.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      direct = true;  // a device or pipe (/dev/null): no .part and rename
+      f = std::fopen(p.c_str(), "wb");
+      return f != nullptr;
     }
     f = std::fopen((p + ".part").c_str(), "wb");
     return f != nullptr;
@@ -72,6 +81,7 @@ struct output {
     if (f == stdout) return ok;
     ok = (std::fclose(f) == 0) && ok;
     f = nullptr;
+    if (direct) return ok;
     if (ok) ok = std::rename((path + ".part").c_str(), path.c_str()) == 0;
     if (!ok) std::remove((path + ".part").c_str());
     return ok;
@@ -80,7 +90,7 @@ struct output {
   {
     if (f && f != stdout) {
       std::fclose(f);
-      std::remove((path + ".part").c_str());
+      if (!direct) std::remove((path + ".part").c_str());
     }
     f = nullptr;
   }

@@ -37,9 +37,10 @@ else()
   set(bn_t_static "east_m=1e-3|north_m=1e-3|up_m=1e-3|ve_mps=2e-6|vn_mps=2e-6|vu_mps=2e-6|pitch_deg=2e-7|roll_deg=2e-7|azimuth_deg=2e-7")
   # lab at 1 Hz: 4.4 cm, 15 cm vertical, 4.9 mm/s, 6.3e-7 rad in process
   set(bn_t_lab "east_m=0.07|north_m=0.07|up_m=0.22|ve_mps=7.5e-3|vn_mps=7.5e-3|vu_mps=7.5e-3|pitch_deg=6e-5|roll_deg=6e-5|azimuth_deg=6e-5")
-  # well at 1 Hz, free vertical: 0.28 m, 0.16 m vertical, 1.2 mm/s, 6.4e-8 rad in process
+  # well at 1 Hz, free vertical: measured 0.31 m, 3.6 cm vertical, 1.2 mm/s, 3.3e-6 deg
+  # (in process with the true height: 0.35 m, 1.2 mm/s, 7.8e-8 rad)
   set(bn_t_well "east_m=0.42|north_m=0.42|up_m=0.25|ve_mps=1.8e-3|vn_mps=1.8e-3|vu_mps=1.8e-3|pitch_deg=6e-6|roll_deg=6e-6|azimuth_deg=6e-6")
-  # rotary at 400 Hz: 6 um, 7e-7 m/s, 5e-10 rad in process; the printed
+  # rotary at 400 Hz: 3.7 um, 6e-7 m/s, 2.7e-10 rad in process; the printed
   # truth (0.1 mm, 1e-6 m/s, 1e-7 deg) sets the floor
   set(bn_t_rotary "east_m=3e-4|north_m=3e-4|up_m=3e-4|ve_mps=1e-5|vn_mps=1e-5|vu_mps=1e-5|pitch_deg=1e-6|roll_deg=1e-6|azimuth_deg=1e-6")
 endif()

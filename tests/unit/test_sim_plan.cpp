@@ -12,6 +12,8 @@
 //     float (the core function's float rounding, away from vertical).
 //  3. The attitude follows the hole: the tool axis C_b2w a_b is the path's
 //     tangent at every point (1e-12).
+//  4. Connections stop the tool for connection_s at every stand_m, or at
+//     the depths of a connections_m schedule (to 1e-9 m).
 #include <cmath>
 #include <cstdio>
 
@@ -86,5 +88,36 @@ int main()
 #else
   check_near("drilling angles vs bn_survey_angles_from_dcm (rad)", ea, 0.0, 1e-12, 0.0);
 #endif
+
+  // 4. Connections: automatic every stand_m, or a schedule (connections_m):
+  //    the tool rests for connection_s at exactly those depths.
+  for (int sched = 0; sched < 2; ++sched) {
+    std::string text =
+        "lat_deg = 51\nlon_deg = -114\nh_m = 1000\nstation = 0, 0, 0\nstation = 100, 20, 30\n"
+        "rop_mph = 360\nconnection_s = 50\nhold = 5\n";
+    text += sched ? "connections_m = 10, 25, 26\n" : "stand_m = 12\n";
+    text += "drill = 40\n";
+    scenario sc;
+    if (!check_true("parse the connection scenario", parse_scenario(text, "c", ".", sc, err))) {
+      std::printf("%s\n", err.c_str());
+      continue;
+    }
+    std::vector<double> stops;
+    double rest_from = 0, md_prev = -1;
+    kinematics km;
+    for (double t = 0; t <= sc.duration_s; t += 0.25) {
+      sc.traj->eval(t, km);
+      if (!km.stationary || km.md_m != md_prev) {
+        if (t - rest_from >= 49.0 && md_prev > 0) stops.push_back(md_prev);
+        rest_from = t;
+      }
+      md_prev = km.md_m;
+    }
+    const std::vector<double> want =
+        sched ? std::vector<double>{10, 25, 26} : std::vector<double>{12, 24, 36};
+    check_true(sched ? "schedule: three stops" : "stands: three stops", stops.size() == 3);
+    for (std::size_t i = 0; i < stops.size() && i < 3; ++i)
+      check_near("connection depth (m)", stops[i], want[i], 1e-9, 0.0);
+  }
   return check_failures();
 }
