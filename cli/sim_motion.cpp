@@ -337,6 +337,8 @@ body_segment &trajectory::begin_body_segment(double ta, const vec3 &axis)
 void trajectory::finish(double t_end)
 {
   t_end_ = t_end;
+  kmax_ = 0.0;
+  for (const arc &A : arcs_) kmax_ = std::max(kmax_, A.kappa);
   body_.back().tb = std::max(t_end, body_.back().phi.end_time());
   knots_.clear();
   for (const piece &p : md_.pieces()) knots_.push_back(p.ta), knots_.push_back(p.tb);
@@ -418,11 +420,11 @@ void trajectory::eval(double t, kinematics &k) const
 
 double trajectory::max_rate(double ta, double tb) const
 {
-  double kmax = 0.0;
-  for (const arc &A : arcs_) kmax = std::max(kmax, A.kappa);
-  double r = kmax * md_.max_rate(ta, tb);
-  for (const body_segment &s : body_)
-    if (s.ta <= tb && s.tb >= ta) r += s.phi.max_rate(ta, tb);
+  double r = kmax_ * md_.max_rate(ta, tb);
+  // body segments are contiguous in time: from the one holding ta onwards
+  find_body(ta);
+  for (std::size_t i = body_cur_; i < body_.size() && body_[i].ta <= tb; ++i)
+    r += body_[i].phi.max_rate(ta, tb);
   return r;
 }
 

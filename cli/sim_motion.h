@@ -133,7 +133,8 @@ struct kinematics {
 };
 
 // The trajectory: a well path (possibly a single point), an md profile, and
-// body rotation segments.
+// body rotation segments.  eval() is const but keeps search cursors (samples
+// come in time order), so one trajectory serves one thread.
 class trajectory {
  public:
   // Build the path from stations (at least one); the first station is at the
@@ -179,6 +180,7 @@ class trajectory {
   mat3 C_point_;
   std::vector<double> knots_;
   double t_end_ = 0;
+  double kmax_ = 0;  // largest curvature of the path (rad/m)
   mutable std::size_t arc_cur_ = 0, body_cur_ = 0;
 };
 
