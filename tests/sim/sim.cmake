@@ -142,3 +142,18 @@ foreach(ds IN LISTS bn_sim_data_sets)
 endforeach()
 add_custom_target(sim-data ${bn_regen_cmds}
                   COMMENT "regenerating data/sim from its scenario files" VERBATIM)
+
+# a plan read from a CSV (the survey plan format): ISCWSA test well #1,
+# drilled fast to 1000 m with connections; and a table without the columns
+file(WRITE ${bn_sim_dir}/plan_iscwsa1.scn
+     "${bn_sim_ok}log_rate_hz = 1\nplan = ${PROJECT_SOURCE_DIR}/data/iscwsa/iscwsa_1.csv\nrop_mph = 900\ndrill = 1000\n")
+file(WRITE ${bn_sim_dir}/plan_columns.scn
+     "${bn_sim_ok}plan = ${PROJECT_SOURCE_DIR}/data/sim/well_1hz_depth.csv\nhold = 1\n")
+add_test(NAME cli.simulate.plan_file
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=simulate|${bn_sim_dir}/plan_iscwsa1.scn|-o|${bn_sim_dir}/plan_iscwsa1.log|--depth|-"
+                 -DWANT_RC=0 "-DOUT_RE=t_s,md_m|\n[0-9.]+,1000\\.0000\n"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/scripts/expect.cmake)
+set_tests_properties(cli.simulate.plan_file PROPERTIES LABELS cli)
+bn_sim_expect(plan_without_columns 1 "plan_columns\\.scn:4: plan '.*well_1hz_depth\\.csv' needs the columns md_m, inc_deg, azi_deg"
+              "${bn_sim_dir}/plan_columns.scn")
