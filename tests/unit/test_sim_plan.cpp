@@ -14,6 +14,12 @@
 //     tangent at every point (1e-12).
 //  4. Connections stop the tool for connection_s at every stand_m, or at
 //     the depths of a connections_m schedule (to 1e-9 m).
+//  5. The lever arm is in the readings: spinning at 120 rpm off bottom with
+//     the IMU 2 cm off the axis, f_b minus the rest reading C_l2b [0,0,g]
+//     is the centripetal w x (w x L) (3.16 m/s^2) plus, while the spin
+//     ramps, the tangential dw/dt x L; what is left is the Coriolis and
+//     Earth-rate terms of the 0.25 m/s circle, below 2 We 0.25 = 3.7e-5
+//     m/s^2 (measured 3.67e-5, i.e. 2 We v with v = 0.2513 m/s; limit 5e-5).
 #include <cmath>
 #include <cstdio>
 
@@ -118,6 +124,40 @@ int main()
     check_true(sched ? "schedule: three stops" : "stands: three stops", stops.size() == 3);
     for (std::size_t i = 0; i < stops.size() && i < 3; ++i)
       check_near("connection depth (m)", stops[i], want[i], 1e-9, 0.0);
+  }
+
+  // 5. lever arm
+  {
+    const char *text =
+        "lat_deg = 51\nlon_deg = -114\nh_m = 1000\nlever_arm_m = 0.02, 0, 0\n"
+        "station = 500, 30, 120\nstation = 600, 30, 120\nrpm = 120\nrpm_ramp_s = 2\n"
+        "hold = 1\nspin = 3\nhold = 1\n";
+    scenario sc;
+    if (check_true("parse the lever-arm scenario", parse_scenario(text, "l", ".", sc, err))) {
+      sensor sn(*sc.traj, *bn_earth_wgs84(), sc.lat_rad, sc.lon_rad, sc.h_m);
+      const vec3 L{0.02, 0, 0};
+      double worst = 0, cmax = 0, tmax = 0;
+      for (double t = 0.013; t < sc.duration_s; t += 0.037) {
+        truth tt;
+        sn.state(t, tt);
+        kinematics kin, kp, km;
+        sc.traj->eval(t, kin);
+        const double h = 1e-6;
+        sc.traj->eval(t + h, kp);
+        sc.traj->eval(t - h, km);
+        vec3 wd = scale(sub(kp.w_wb_b, km.w_wb_b), 0.5 / h);
+        vec3 cen = cross(kin.w_wb_b, cross(kin.w_wb_b, L)), tan = cross(wd, L);
+        vec3 f0 = tmul(tt.C_b2l, vec3{0, 0, sn.gravity(tt.lat_rad, tt.h_m)});
+        vec3 res = sub(sub(sub(tt.f_b, f0), cen), tan);
+        worst = std::fmax(worst, norm(res));
+        cmax = std::fmax(cmax, norm(cen));
+        tmax = std::fmax(tmax, norm(tan));
+      }
+      check_near("largest centripetal term (m/s^2)", cmax, 0.02 * std::pow(4 * kPi, 2), 1e-9, 0);
+      // the 2 s cosine spin-up to 4 pi rad/s peaks at 4 pi * pi / (2 * 2 s) rad/s^2
+      check_near("largest tangential term (m/s^2)", tmax, 0.02 * 4 * kPi * kPi / 4, 2e-3, 0);
+      check_near("f_b - rest - centripetal - tangential (m/s^2)", worst, 0.0, 5e-5, 0.0);
+    }
   }
   return check_failures();
 }
