@@ -25,6 +25,7 @@ const command commands[] = {
   {"help", cmd_help, "list the commands"},
   {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
+  {"simulate", bn::cmd_simulate, "simulate an error-free IMU log, its truth and depth log"},
   {"allan", bn::cmd_allan, "Allan deviation of a static log: ARW/VRW, bias instability, RRW, SVG plot"},
 };
 
