@@ -12,6 +12,8 @@
 #include <sys/stat.h>
 
 #include "commands.h"
+#include "imu_conditions.h"
+#include "imu_model.h"
 #include "scenario.h"
 #include "sim_sensor.h"
 #include "table_io.h"
@@ -33,9 +35,15 @@ const char *kUsage =
     "  --preset NAME       a built-in scenario (--list-presets lists them)\n"
     "  --list-presets      print the preset names and exit\n"
     "  --print-scenario    print the scenario text of --preset NAME and exit\n"
-    "  --imu MODEL         ideal (the only model so far; ln200 and a file come\n"
-    "                      with the error model)\n"
-    "  --seed N            noise seed (unsigned integer; unused by --imu ideal)\n"
+    "  --imu MODEL         ideal (exact increments, the default), ln200 (the\n"
+    "                      thesis's LN-200 error model) or an IMU specification\n"
+    "                      file (docs/formats.md; docs/imu_model.md); a model\n"
+    "                      other than ideal runs at the sensor rate and the log\n"
+    "                      sample is the sum of its sensor samples\n"
+    "  --seed N            noise seed (unsigned integer, default 1): the same\n"
+    "                      seed gives the same log\n"
+    "  --conditions FILE   vibration levels and temperature over time for the\n"
+    "                      error model (docs/formats.md, IMU conditions schedule)\n"
     "  -o LOG              the LN-200 log (default stdout)\n"
     "  --rate HZ           log rate (Hz), overriding the scenario's log_rate_hz;\n"
     "                      at most the sensor's rate_hz\n"
@@ -113,6 +121,8 @@ long ratio(double a, double b)
 int cmd_simulate(int argc, char **argv)
 {
   std::string scen_path, preset, imu = "ideal", log_path, truth_path, depth_path, form;
+  std::string cond_path;
+  unsigned long long seed = 1;
   double rate = 0, truth_rate = 0, depth_rate = 0;
   bool time_col = false, print = false;
   for (int i = 1; i < argc; ++i) {
@@ -138,7 +148,7 @@ int cmd_simulate(int argc, char **argv)
       time_col = true;
     } else if (a == "--preset" || a == "--imu" || a == "--seed" || a == "-o" || a == "--rate" ||
                a == "--form" || a == "--truth" || a == "--truth-rate" || a == "--depth" ||
-               a == "--depth-rate") {
+               a == "--depth-rate" || a == "--conditions") {
       if (!(v = val(a.c_str()))) return EXIT_USAGE;
       double x = 0;
       bool num = a == "--rate" || a == "--truth-rate" || a == "--depth-rate";
@@ -152,8 +162,7 @@ int cmd_simulate(int argc, char **argv)
       else if (a == "--seed") {
         char *end = nullptr;
         errno = 0;
-        unsigned long long s = std::strtoull(v, &end, 10);
-        (void)s;
+        seed = std::strtoull(v, &end, 10);
         if (!*v || *end || errno || v[0] == '-') {
           std::fprintf(stderr, "borenav simulate: --seed '%s': expected an unsigned integer\n", v);
           return EXIT_USAGE;
@@ -164,6 +173,7 @@ int cmd_simulate(int argc, char **argv)
       else if (a == "--truth") truth_path = v;
       else if (a == "--truth-rate") truth_rate = x;
       else if (a == "--depth") depth_path = v;
+      else if (a == "--conditions") cond_path = v;
       else depth_rate = x;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       std::fprintf(stderr, "borenav simulate: unknown option '%s' (see --help)\n", a.c_str());
@@ -194,12 +204,22 @@ int cmd_simulate(int argc, char **argv)
     std::fputs(pi->text, stdout);
     return EXIT_OK;
   }
-  if (imu != "ideal") {
-    std::fprintf(stderr,
-                 "borenav simulate: --imu %s: only 'ideal' is available so far (the LN-200 "
-                 "error model and IMU specification files come with the error-model issue)\n",
-                 imu.c_str());
-    return EXIT_USAGE;
+  imu_spec spec;
+  {
+    std::string serr;
+    if (!imu_spec_load(imu, spec, serr)) {
+      std::fprintf(stderr, "%s\n", serr.c_str());
+      return serr.find(":0: cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+    }
+  }
+  const bool with_errors = imu != "ideal";
+  imu_schedule sched;
+  if (!cond_path.empty()) {
+    std::string cerr;
+    if (!sched.load(cond_path, cerr)) {
+      std::fprintf(stderr, "%s\n", cerr.c_str());
+      return cerr.find(":0:") != std::string::npos ? EXIT_IO : EXIT_DATA;
+    }
   }
   if (!form.empty() && form != "increments" && form != "rates") {
     std::fprintf(stderr, "borenav simulate: --form '%s': increments or rates\n", form.c_str());
@@ -234,6 +254,20 @@ int cmd_simulate(int argc, char **argv)
     return EXIT_USAGE;
   }
   bool rates_form = form.empty() ? !at_sensor_rate : form == "rates";
+  if (with_errors && spec.drop_on && at_sensor_rate && !time_col) {
+    std::fprintf(stderr,
+                 "borenav simulate: the IMU model drops samples (board.drop): at the sensor "
+                 "rate a dropped line must leave a visible gap, give --time-column\n");
+    return EXIT_USAGE;
+  }
+  // the error model runs at the sensor rate: sub samples per log sample
+  long sub = 1;
+  if (with_errors && !at_sensor_rate && !(sub = ratio(sc.rate_hz, lr))) {
+    std::fprintf(stderr,
+                 "borenav simulate: the log rate %g Hz does not divide the sensor rate %g Hz "
+                 "(needed by --imu %s)\n", lr, sc.rate_hz, imu.c_str());
+    return EXIT_USAGE;
+  }
   long truth_every = 1, depth_every = 1;
   if (truth_rate > 0 && !(truth_every = ratio(lr, truth_rate))) {
     std::fprintf(stderr, "borenav simulate: --truth-rate %g Hz does not divide the log rate %g Hz\n",
@@ -272,16 +306,31 @@ int cmd_simulate(int argc, char **argv)
   }
 
   std::unique_ptr<sim::imu_model> model(new sim::ideal_imu);
+  std::unique_ptr<imu_model> err_model(with_errors ? new imu_model(spec, seed) : nullptr);
+  long n_drop = 0, n_spike = 0, n_sat = 0;
   sim::sensor sn(*sc.traj, *bn_earth_wgs84(), sc.lat_rad, sc.lon_rad, sc.h_m);
 
   std::fprintf(olog.f,
-               "# borenav simulate %s: %s, %ld samples at %.17g Hz (sensor %.17g Hz), imu %s\n"
+               "# borenav simulate %s: %s, %ld samples at %.17g Hz (sensor %.17g Hz), imu %s, "
+               "seed %llu\n"
                "# columns: %s%s\n",
-               BORENAV_VERSION, sc.name.c_str(), n, lr, sc.rate_hz, imu.c_str(),
+               BORENAV_VERSION, sc.name.c_str(), n, lr, sc.rate_hz, imu.c_str(), seed,
                time_col ? "t_s " : "",
                rates_form ? "wx_radps wy_radps wz_radps fx_mps2 fy_mps2 fz_mps2"
                           : "dthx_rad dthy_rad dthz_rad dvx_mps dvy_mps dvz_mps");
 
+  if (err_model) {
+    // the values drawn for this run (SI converted to the spec's units), so
+    // that a dataset carries its own truth; '#' lines are skipped by readers
+    const imu_triad_truth &g = err_model->gyro_truth(), &a = err_model->accel_truth();
+    const double dph = 180.0 / kPi * 3600.0, ug = 1e6 / imu_model::kG0;
+    std::fprintf(olog.f,
+                 "# imu drawn: gyro_bias_dph %.6g %.6g %.6g; accel_bias_ug %.6g %.6g %.6g; "
+                 "gyro_scale_ppm %.6g %.6g %.6g; accel_scale_ppm %.6g %.6g %.6g\n",
+                 g.bias[0] * dph, g.bias[1] * dph, g.bias[2] * dph, a.bias[0] * ug,
+                 a.bias[1] * ug, a.bias[2] * ug, g.scale[0] * 1e6, g.scale[1] * 1e6,
+                 g.scale[2] * 1e6, a.scale[0] * 1e6, a.scale[1] * 1e6, a.scale[2] * 1e6);
+  }
   std::unique_ptr<table_writer> tw, dw;
   if (otruth.f) {
     tw.reset(new table_writer(
@@ -334,8 +383,40 @@ int cmd_simulate(int argc, char **argv)
   for (long k = 1; k <= n; ++k) {
     double ta = static_cast<double>(k - 1) / lr, tb = static_cast<double>(k) / lr;
     sim::increments ex, me;
-    sn.integrate(ta, tb, ex);
-    model->measure(ex, me);
+    if (!with_errors) {
+      sn.integrate(ta, tb, ex);
+      model->measure(ex, me);
+    } else {
+      // the sensor samples of this log sample, each through the error model;
+      // a sample the board drops is lost from the sum (at the sensor rate:
+      // the line is not written)
+      me.t0_s = ta, me.t1_s = tb;
+      me.dtheta_b = sim::vec3{0, 0, 0};
+      me.dv_b = sim::vec3{0, 0, 0};
+      bool kept = false;
+      for (long j = 1; j <= sub; ++j) {
+        const double sa = ta + (tb - ta) * static_cast<double>(j - 1) / static_cast<double>(sub);
+        const double sb = j == sub ? tb : ta + (tb - ta) * static_cast<double>(j) / static_cast<double>(sub);
+        sn.integrate(sa, sb, ex);
+        const double xt[3] = {ex.dtheta_b.x, ex.dtheta_b.y, ex.dtheta_b.z};
+        const double xv[3] = {ex.dv_b.x, ex.dv_b.y, ex.dv_b.z};
+        const imu_output o = err_model->apply(xt, xv, sb - sa, sb, sched.at(sa, sb));
+        n_spike += o.spike;
+        n_sat += o.saturated;
+        if (o.dropped) {
+          ++n_drop;
+          continue;
+        }
+        kept = true;
+        me.dtheta_b.x += o.dtheta[0], me.dtheta_b.y += o.dtheta[1], me.dtheta_b.z += o.dtheta[2];
+        me.dv_b.x += o.dv[0], me.dv_b.y += o.dv[1], me.dv_b.z += o.dv[2];
+      }
+      if (!kept) {  // every sensor sample of this line lost: no line
+        if (tw && k % truth_every == 0) write_truth(tb);
+        if (dw && k % depth_every == 0) write_depth(tb);
+        continue;
+      }
+    }
     double s = rates_form ? 1.0 / (tb - ta) : 1.0;
     std::size_t len = 0;
     if (time_col) len = put(len, tb, ' ');
@@ -356,6 +437,10 @@ int cmd_simulate(int argc, char **argv)
     std::fprintf(stderr, "borenav simulate: write error: %s\n", std::strerror(errno));
     return EXIT_IO;
   }
+  if (with_errors && (n_drop || n_spike || n_sat))
+    std::fprintf(stderr,
+                 "borenav simulate: IMU model: %ld sensor samples dropped, %ld spikes, %ld "
+                 "saturated\n", n_drop, n_spike, n_sat);
   if (flagged)
     std::fprintf(stderr,
                  "borenav simulate: note: %ld truth rows have pitch within 0.06 deg of +-90 deg "

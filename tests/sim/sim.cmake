@@ -91,7 +91,7 @@ bn_sim_expect(rotary_averaged_refused 2 "rotates the tool .*sensor rate \\(400 H
 bn_sim_expect(rotary_preset_1hz_refused 2 "rotates the tool" "--preset|rotary|--rate|1")
 bn_sim_expect(missing_file 3 "no_such\\.scn:0: cannot open" "${bn_sim_dir}/no_such.scn")
 bn_sim_expect(unknown_preset 2 "unknown preset 'moon'" "--preset|moon")
-bn_sim_expect(imu_not_yet 2 "--imu ln200: only 'ideal'" "--preset|static|--imu|ln200")
+# --imu ln200|FILE and --seed, --conditions: tests/imu/imu_sim.cmake (the error model)
 bn_sim_expect(rate_above_sensor 2 "--rate 800 Hz is above the sensor rate 400 Hz" "--preset|static|--rate|800")
 bn_sim_expect(bad_seed 2 "--seed '-3': expected an unsigned integer" "--preset|static|--seed|-3")
 
