@@ -45,3 +45,6 @@ bn_allan_expect(missing 3 "nonexistent\\.log:0: cannot open" ".*" "${bn_allan_di
 add_executable(updown_check ${CMAKE_CURRENT_LIST_DIR}/updown_check.cpp)
 target_link_libraries(updown_check PRIVATE bn_host)
 target_compile_options(updown_check PRIVATE ${BN_CXX_WARNINGS})
+
+add_executable(log_compare ${CMAKE_CURRENT_LIST_DIR}/log_compare.cpp)
+target_compile_options(log_compare PRIVATE ${BN_CXX_WARNINGS})

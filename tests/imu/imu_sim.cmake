@@ -44,3 +44,41 @@ add_test(NAME cli.simulate.imu_six_position
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/six_position.cmake)
 # (25 s: 3.2 million sensor samples through the simulator and the model)
 set_tests_properties(cli.simulate.imu_six_position PROPERTIES LABELS "cli;accuracy")
+
+# ---- the datasets in data/imu ----------------------------------------------
+# `cmake --build B --target imu-data` regenerates them (data/README.md,
+# "Datasets with LN-200 errors"); commit a regeneration only with its reason.
+# The tests below regenerate each log in the build tree and compare it with
+# the committed one within 2 LSB per 1 s sample (gyro 2 x 2^-19 rad/s, accel
+# 2 x 2^-14 m/s^2): on this build they are byte-identical; on another libm
+# an `exp` or `sin` rounded differently may flip a quantization step.
+# name|scenario|seed|extra options (';'-free, '|'-separated)
+set(bn_imu_data ${PROJECT_SOURCE_DIR}/data/imu)
+set(bn_imu_sets
+  "six_position_ln200_1hz|${bn_imu_data}/six_position.scn|2026|--time-column|--truth-rate|0.2|--truth|TRUTH"
+  "vibration_test_ln200_1hz|${bn_imu_data}/vibration_test.scn|2027|--time-column|--conditions|${bn_imu_data}/vibration_test.conditions.csv|--truth|TRUTH"
+  "well_ln200_1hz|${PROJECT_SOURCE_DIR}/data/sim/well.scn|2028")
+set(bn_imu_regen "")
+foreach(ds IN LISTS bn_imu_sets)
+  string(REPLACE "|" ";" f "${ds}")
+  list(POP_FRONT f nm scn seed)
+  set(regen_args ${f})
+  list(TRANSFORM regen_args REPLACE "^TRUTH$" "${bn_imu_data}/${nm}_truth.csv")
+  set(test_args ${f})
+  list(TRANSFORM test_args REPLACE "^TRUTH$" "${bn_isim_dir}/${nm}_truth.csv")
+  list(APPEND bn_imu_regen COMMAND borenav_cli simulate ${scn} --imu ln200 --seed ${seed}
+       -o ${bn_imu_data}/${nm}.log ${regen_args})
+  set(ncol 6)
+  if("--time-column" IN_LIST f)
+    set(ncol 7)
+  endif()
+  string(REPLACE ";" "|" targs "${test_args}")
+  add_test(NAME cli.simulate.imu_data_${nm}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli> -DCMP=$<TARGET_FILE:log_compare>
+                   -DSCN=${scn} -DSEED=${seed} "-DARGS=${targs}" -DNCOL=${ncol}
+                   -DGOT=${bn_isim_dir}/${nm}.log -DWANT=${bn_imu_data}/${nm}.log
+                   -P ${CMAKE_CURRENT_LIST_DIR}/scripts/imu_data.cmake)
+  set_tests_properties(cli.simulate.imu_data_${nm} PROPERTIES LABELS "cli;accuracy")
+endforeach()
+add_custom_target(imu-data ${bn_imu_regen}
+                  COMMENT "regenerating data/imu (LN-200 errors) from its scenario files" VERBATIM)

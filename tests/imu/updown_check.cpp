@@ -6,7 +6,8 @@
 // six holds in the order x up, x down, y up, y down, z up, z down (the
 // scenario data/imu/six_position.scn); TRUTH: its truth CSV, whose
 // `stationary` column marks the holds.  For each hold the channel of the
-// axis pointing up or down is averaged (the first and last 5 s left out),
+// axis pointing up or down is averaged (10 s left out at each end, which
+// also covers a truth written every 5 s),
 // then per axis
 //   gyro d = (l_up + l_down) / 2
 //   accel b = (l_up + l_down) / 2,  s = (l_up - l_down - 2 g) / (2 g)
@@ -91,8 +92,8 @@ int main(int argc, char **argv)
   int st;
   while ((st = rd.next(rec, err)) == 1) {
     for (int h = 0; h < 6; ++h)
-      if (rec.t_s - rec.dt_s >= holds[static_cast<std::size_t>(h)].first + 5 &&
-          rec.t_s <= holds[static_cast<std::size_t>(h)].second - 5) {
+      if (rec.t_s - rec.dt_s >= holds[static_cast<std::size_t>(h)].first + 10 &&
+          rec.t_s <= holds[static_cast<std::size_t>(h)].second - 10) {
         const int axis = h / 2;
         sum[h][0] += rec.raw[axis];
         sum[h][1] += rec.raw[3 + axis];
