@@ -705,6 +705,13 @@ int cmd_replay(int argc, char **argv)
       double t_mid = rec.t_s - 0.5 * rec.dt_s;
       bn_nav_force_stationary(&nav, schedule.stationary(t_mid) ? BN_ZUPT_FORCE_STATIONARY
                                                                : BN_ZUPT_FORCE_MOVING);
+    } else if (!o.depth.empty() && o.zupt == "auto") {
+      // The rig's depth vetoes a ZUPT while the pipe moves: a tool sliding
+      // at constant speed without vibration looks stationary to an IMU.
+      double m1, m0;
+      bool moving = depth.md_at(rec.t_s, m1) && depth.md_at(rec.t_s - 2.0, m0) &&
+                    std::fabs(m1 - m0) > 0.002;
+      bn_nav_force_stationary(&nav, moving ? BN_ZUPT_FORCE_MOVING : BN_ZUPT_AUTO);
     }
     if (!o.stations.empty()) {
       bn_sample cs;

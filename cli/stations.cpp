@@ -29,20 +29,32 @@ void station_builder::epoch(double t, bool stationary, const bn_nav &nav, double
       n_in_ = 0;
       ts_ = 0;
       for (int i = 0; i < 3; ++i) fs_[i] = ws_[i] = 0;
+      recent_.clear();
+      md_last_ = md;  // the station's depth: where the pipe stopped
     }
     ++n_in_;
+    sums e;
     for (int i = 0; i < 3; ++i) {
-      fs_[i] += fsum[i];
-      ws_[i] += wsum[i];
+      e.f[i] = fsum[i];
+      e.w[i] = wsum[i];
       ins_last_[i] = ins[i];
     }
-    ts_ += dt;
+    e.dt = dt;
+    recent_.push_back(e);
+    if (recent_.size() > lag_epochs) {  // old enough to be surely stationary
+      const sums &o = recent_.front();
+      for (int i = 0; i < 3; ++i) {
+        fs_[i] += o.f[i];
+        ws_[i] += o.w[i];
+      }
+      ts_ += o.dt;
+      recent_.erase(recent_.begin());
+    }
     t_last_ = t;
-    md_last_ = md;
     snap_ = nav;
   } else if (in_) {
     in_ = false;
-    if (n_in_ >= min_epochs) close(snap_);
+    if (n_in_ >= min_epochs && ts_ > 0.0) close(snap_);
   }
 }
 
@@ -175,6 +187,27 @@ void station_builder::close(const bn_nav &nav)
     prev.tvd_m = p.tvd_m;
     prev.north_m = p.north_m;
     prev.east_m = p.east_m;
+  }
+  if (!st_.empty() && std::fabs(s.md_m - st_.back().md_m) < merge_md_m) {
+    // the second position of an indexed station: it replaces the first
+    // (the filter has used both by now)
+    st_.pop_back();
+    if (st_.empty()) {
+      if (!tie_.given) {
+        prev.md_m = s.md_m;
+        prev.inc_rad = inc;
+        prev.azi_rad = azi;
+        prev.tvd_m = prev.north_m = prev.east_m = 0.0;
+      }
+    } else {
+      const survey_station &p = st_.back();
+      prev.md_m = p.md_m;
+      prev.inc_rad = p.inc_deg * kD2R;
+      prev.azi_rad = p.azi_deg * kD2R;
+      prev.tvd_m = p.tvd_m;
+      prev.north_m = p.north_m;
+      prev.east_m = p.east_m;
+    }
   }
   cur.md_m = s.md_m;
   cur.inc_rad = inc;

@@ -47,6 +47,13 @@ class station_builder {
   void finish(double bit_offset_m);
   const std::vector<survey_station> &stations() const { return st_; }
   std::size_t min_epochs = 10;  // shortest stationary period that makes a station
+  // epochs at the end of a stationary period left out of the QC means: the
+  // detector declares motion one or two blocks late, and the onset of a
+  // toolface indexing would leak into the station's mean rate
+  std::size_t lag_epochs = 4;
+  // a station within this MD of the previous one replaces it (the second
+  // position of an indexed station, m)
+  double merge_md_m = 0.1;
 
  private:
   void close(const bn_nav &nav);
@@ -57,6 +64,8 @@ class station_builder {
   std::size_t n_in_ = 0;
   double t_last_ = 0, md_last_ = 0, ins_last_[3] = {0, 0, 0};
   double fs_[3] = {0, 0, 0}, ws_[3] = {0, 0, 0}, ts_ = 0;
+  struct sums { double f[3], w[3], dt; };
+  std::vector<sums> recent_;  // the last lag_epochs epochs, not yet in fs_/ws_
   bn_nav snap_;  // the nav at the last stationary epoch
   std::vector<survey_station> st_;
 };
