@@ -77,6 +77,10 @@ const char *const kHelp =
     "                      the along-hole speed between its rows aids the filter\n"
     "  --depth-sigma M     1-sigma of one depth reading (m), default 0.02\n"
     "  --depth-scale-ppm P 1-sigma of the depth scale error (ppm), default 0\n"
+    "  --depth-still-m M   with --zupt auto, no ZUPT while the depth changes by more\n"
+    "                      than M (m) within 1 s either side, default 0.002\n"
+    "  --depth-window S    the along-hole speed is measured over at least S s of\n"
+    "                      depth rows (s), default 10\n"
     "  --borehole SIGMA    the borehole constraint: no velocity across the tool\n"
     "                      axis, 1-sigma SIGMA (m/s) for vibration and hole\n"
     "                      clearance, at every prediction\n"
@@ -133,6 +137,7 @@ struct options {
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
+  double depth_window_s = 10.0, depth_still_m = 0.002;
   double lever[3] = {0, 0, 0}, min_station_s = 10.0;
   tie_on tie;
   bool filter() const
@@ -289,6 +294,10 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(o.depth) && !o.depth.empty();
     } else if (a == "--depth-sigma") {
       ok = value(v) && number_in(a, v, 0, true, 100, false, "m", o.depth_sigma, err);
+    } else if (a == "--depth-still-m") {
+      ok = value(v) && number_in(a, v, 0, false, 10, false, "m", o.depth_still_m, err);
+    } else if (a == "--depth-window") {
+      ok = value(v) && number_in(a, v, 0, true, 3600, false, "s", o.depth_window_s, err);
     } else if (a == "--depth-scale-ppm") {
       ok = value(v) && number_in(a, v, 0, false, 1e5, false, "ppm", o.depth_scale_ppm, err);
     } else if (a == "--borehole") {
@@ -679,6 +688,7 @@ int cmd_replay(int argc, char **argv)
   std::size_t next_station = 0;
   double f_acc[3] = {0, 0, 0}, w_acc[3] = {0, 0, 0}, dt_acc = 0;
   double axial_int = 0, axial_int_t0 = 0;  // integral of the INS speed along the tool axis
+  double win_T = 0, win_dmd = 0, win_int0 = 0;  // the depth window being gathered
   auto axial_now = [&]() -> double {
     bn_real q[4], C[3][3], t[3];
     bn_nav_state_attitude(&nav.mech.x, q);
@@ -708,9 +718,12 @@ int cmd_replay(int argc, char **argv)
     } else if (!o.depth.empty() && o.zupt == "auto") {
       // The rig's depth vetoes a ZUPT while the pipe moves: a tool sliding
       // at constant speed without vibration looks stationary to an IMU.
-      double m1, m0;
-      bool moving = depth.md_at(rec.t_s, m1) && depth.md_at(rec.t_s - 2.0, m0) &&
-                    std::fabs(m1 - m0) > 0.002;
+      // The window looks 1 s ahead (replay reads the whole depth log), so the
+      // first second of a start is not taken for rest.
+      double m1, m0, tq = rec.t_s;
+      bool have1 = depth.md_at(tq + 1.0, m1) || depth.md_at(tq, m1);
+      bool have0 = depth.md_at(tq - 1.0, m0) || depth.md_at(tq, m0);
+      bool moving = have1 && have0 && std::fabs(m1 - m0) > o.depth_still_m;
       bn_nav_force_stationary(&nav, moving ? BN_ZUPT_FORCE_MOVING : BN_ZUPT_AUTO);
     }
     if (!o.stations.empty()) {
@@ -741,16 +754,22 @@ int cmd_replay(int argc, char **argv)
       }
     }
     if (!o.depth.empty()) {
-      // along-hole speed: dMD/dt over the depth interval, moved to this
-      // instant with the INS's own change of speed within the interval
+      // along-hole speed: dMD/dt over a window of depth intervals (at least
+      // --depth-window s: the depth error enters once per window, so a
+      // longer window measures the speed better), moved to this instant
+      // with the INS's own change of speed within the window
       double t0, t1, dmd;
       while (depth.next_interval(rec.t_s, t0, t1, dmd)) {
-        double dt_d = t1 - t0;
-        double ins_mean = (axial_int - axial_int_t0) / dt_d;
+        if (win_T == 0.0) win_int0 = axial_int_t0;
+        win_T += t1 - t0;
+        win_dmd += dmd;
         axial_int_t0 = axial_int;
-        double v_meas = dmd / dt_d + (axial_now() - ins_mean);
-        double sd = o.depth_scale_ppm * 1e-6 * std::fabs(dmd);
-        double sig = std::sqrt(2.0 * o.depth_sigma * o.depth_sigma + sd * sd) / dt_d;
+        if (win_T < o.depth_window_s) continue;
+        double ins_mean = (axial_int - win_int0) / win_T;
+        double v_meas = win_dmd / win_T + (axial_now() - ins_mean);
+        double sd = o.depth_scale_ppm * 1e-6 * std::fabs(win_dmd);
+        double sig = std::sqrt(2.0 * o.depth_sigma * o.depth_sigma + sd * sd) / win_T;
+        win_T = win_dmd = 0.0;
         bn_status as = bn_nav_aid_axial_speed(&nav, a_b, static_cast<bn_real>(v_meas),
                                               static_cast<bn_real>(sig));
         if (as < 0) {
