@@ -1,7 +1,8 @@
 // gen_imu_static: a static LN-200 log (increment form, docs/formats.md) made
 // by the IMU error model on the exact stationary input of
 // tests/unit/imu_static.h (level, body y North, lat 51.0794278 deg, h 1106.6 m).
-// Until `borenav simulate --imu` exists this is how the CLI tests get a log.
+// A trajectory-free generator for the Allan CLI tests (fast: no quadrature);
+// `borenav simulate --imu` makes the same kind of log from a scenario.
 //   gen_imu_static SPEC SEED RATE_HZ SECONDS OUT.log
 #include <cstdio>
 #include <cstdlib>
