@@ -96,6 +96,12 @@ allan_readings allan_read(const std::vector<allan_point> &c)
   }
   r.bias = c[imin].adev / 0.664;
   r.bias_tau_s = c[imin].tau_s;
+  // resolved: above the white line by more than 15 % and by more than 2
+  // standard errors of the estimate (about 1/sqrt(2 (K - 1)) relative for K
+  // clusters, the non-overlapping estimator's: conservative)
+  const double k = static_cast<double>(std::max(2L, c[imin].clusters));
+  const double margin = std::max(0.15, 2.0 / std::sqrt(2.0 * (k - 1.0)));
+  r.bias_resolved = c[imin].adev > (1.0 + margin) * r.white / std::sqrt(c[imin].tau_s);
   // +1/2 slope past the minimum, on octave neighbours
   double ksum = 0.0;
   int kn = 0;
@@ -222,7 +228,8 @@ void usage(std::FILE *f)
       "  --svg PLOT.svg  log-log plot of the curves\n"
       "Prints per channel: the mean (deg/h, m/s^2), the white noise read at\n"
       "tau = 1 s (ARW deg/sqrt(h), VRW m/s/sqrt(h)), the bias instability\n"
-      "(min ADEV / 0.664; deg/h, ug) with its tau, and the rate random walk on a\n"
+      "(ADEV / 0.664 at the flat part; deg/h, ug) with its tau, '<' when no flat\n"
+      "part stands above the white noise (an upper bound), and the rate random walk on a\n"
       "+1/2 slope (deg/h/sqrt(h), ug/sqrt(h); '-' when there is none).\n");
 }
 
@@ -366,15 +373,15 @@ int cmd_allan(int argc, char **argv)
       // ARW deg/sqrt(h) = N [deg/h sqrt(s)] / 60; K deg/h/sqrt(h) = K [deg/h/sqrt(s)] * 60
       if (std::isnan(r.rrw)) std::snprintf(rrw, sizeof rrw, "-");
       else std::snprintf(rrw, sizeof rrw, "%.4g deg/h/sqrt(h)", r.rrw * dph * 60.0);
-      std::printf("%-3s %10.5g deg/h %9.5g deg/sqrt(h) (%gs) %15.5g deg/h %10g s %22s\n", kChan[k],
-                  means[static_cast<std::size_t>(k)] * dph, r.white * dph / 60.0, r.white_tau_s,
-                  r.bias * dph, r.bias_tau_s, rrw);
+      std::printf("%-3s %10.5g deg/h %9.5g deg/sqrt(h) (%gs) %s%13.5g deg/h %10g s %22s\n",
+                  kChan[k], means[static_cast<std::size_t>(k)] * dph, r.white * dph / 60.0,
+                  r.white_tau_s, r.bias_resolved ? "  " : "< ", r.bias * dph, r.bias_tau_s, rrw);
     } else {
       if (std::isnan(r.rrw)) std::snprintf(rrw, sizeof rrw, "-");
       else std::snprintf(rrw, sizeof rrw, "%.4g ug/sqrt(h)", r.rrw * ug * 60.0);
-      std::printf("%-3s %10.7g m/s^2 %9.5g m/s/sqrt(h) (%gs) %15.5g ug    %10g s %22s\n", kChan[k],
-                  means[static_cast<std::size_t>(k)], r.white * 60.0, r.white_tau_s, r.bias * ug,
-                  r.bias_tau_s, rrw);
+      std::printf("%-3s %10.7g m/s^2 %9.5g m/s/sqrt(h) (%gs) %s%13.5g ug    %10g s %22s\n",
+                  kChan[k], means[static_cast<std::size_t>(k)], r.white * 60.0, r.white_tau_s,
+                  r.bias_resolved ? "  " : "< ", r.bias * ug, r.bias_tau_s, rrw);
     }
   }
   return EXIT_OK;

@@ -16,6 +16,9 @@
 //             white + the rising side of a Gauss-Markov bias), or without
 //             one the point of smallest |log-log slope| (a Gauss-Markov
 //             hump's top), over the taus with at least 8 clusters;
+//             when ADEV there is within max(15 %, 2 standard errors,
+//             1/sqrt(2 (K - 1)) each for K clusters) of the white line
+//             N / sqrt(tau), no flat part is resolved and B is an upper bound;
 //   rrw       K = ADEV(tau) sqrt(3 / tau) averaged over the taus past the
 //             minimum where the log-log slope lies in [0.3, 0.7]; NaN when
 //             there is no +1/2 slope.
@@ -43,6 +46,9 @@ struct allan_readings {
   double white_tau_s = 0.0;  // tau it was read at
   double bias = 0.0;         // B (y)
   double bias_tau_s = 0.0;   // tau it was read at
+  bool bias_resolved = true; // false: ADEV there is within max(15 %, 2
+                             // standard errors) of the white line
+                             // N / sqrt(tau), so B is only an upper bound
   double rrw = 0.0;          // K (y / sqrt(s)), NaN if absent
 };
 

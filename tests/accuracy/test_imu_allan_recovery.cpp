@@ -97,6 +97,7 @@ int main()
     std::snprintf(lab, sizeof lab, "%s%c bias instability (%s) at tau %g s", gyro ? "gyro " : "accel ",
                   "xyz"[i], gyro ? "deg/h" : "ug", r.bias_tau_s);
     check_near(lab, r.bias * (gyro ? dph : ug), rm.bias * (gyro ? dph : ug), 0, 0.10);
+    check_true("  its flat part stands above the white noise", r.bias_resolved);
     std::printf("   (closed form read at tau %g s; GM sigma %g, hump 0.6174 sigma / 0.664 = %.4g)\n",
                 rm.bias_tau_s, t.instability_sigma[i], 0.6174 * t.instability_sigma[i] / 0.664);
     // the whole curve, where it is well determined (>= 100 clusters: the

@@ -49,6 +49,7 @@ int main()
     check_near("white N read at 1 s", r.white, N, 0, 0.05);
     check_near("white: read at tau", r.white_tau_s, 1.0, 0, 0);
     check_true("white: no rate random walk", std::isnan(r.rrw));
+    check_true("white: no flat part resolved (B an upper bound)", !r.bias_resolved);
   }
   // White + rate random walk: y = N w / sqrt(dt) + b, b += K sqrt(dt) w'.
   // K read on the +1/2 slope, 15 % (few long-tau clusters).
