@@ -6,13 +6,21 @@
 uint32_t bn_checkpoint_crc32(uint32_t crc, const void *data, size_t len)
 {
   const unsigned char *p = (const unsigned char *)data;
+  uint32_t t[16];
   size_t i;
-  int k;
+  int k, b;
+  /* the CRC of each 4-bit value, from the polynomial (4 shift steps each):
+   * then two table steps per byte instead of eight bit steps */
+  for (k = 0; k < 16; ++k) {
+    uint32_t c = (uint32_t)k;
+    for (b = 0; b < 4; ++b) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    t[k] = c;
+  }
   crc = ~crc;
   for (i = 0; i < len; ++i) {
     crc ^= (uint32_t)p[i];
-    for (k = 0; k < 8; ++k)  /* shift out one bit; xor the polynomial if it was 1 */
-      crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    crc = (crc >> 4) ^ t[crc & 0xFu];
+    crc = (crc >> 4) ^ t[crc & 0xFu];
   }
   return ~crc;
 }

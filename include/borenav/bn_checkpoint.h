@@ -61,8 +61,9 @@ enum {
 };
 
 /**
- * CRC-32 (IEEE 802.3 / zlib): reflected polynomial 0xEDB88320, computed bit
- * by bit from the polynomial (no table; about 8 iterations per byte).
+ * CRC-32 (IEEE 802.3 / zlib): reflected polynomial 0xEDB88320, computed
+ * four bits at a time with a 16-entry table that each call derives from the
+ * polynomial on its stack (no constant table, no mutable global).
  * @param crc  0 to start, or the previous result to continue
  * @return the CRC of the bytes so far; bn_checkpoint_crc32(0, "123456789", 9)
  *         is 0xCBF43926 (the standard check value).
