@@ -7,7 +7,7 @@
 #include <stdint.h>
 
 typedef struct {
-  char b[240];
+  char b[400];
   unsigned n;
 } fw_line;
 

@@ -124,7 +124,7 @@ int fw_run(const fw_io *io)
       t0 = fw_now(io);
       bn_nav_get_solution(&fw_nav, &sol);
       bn_q_to_dcm(sol.q_b2l, C);
-      sst = bn_survey_angles_from_dcm(&tool, C, &a);
+      sst = bn_survey_angles_from_dcm(&tool, (const bn_real(*)[3])C, &a);
       t1 = fw_now(io);
       fw_add(&cost[C_OUTPUT], t1 - t0);
       if (sst < 0) fail++;

@@ -1,0 +1,10 @@
+# regen_check.cmake: run GEN > OUT and fail unless OUT equals REF byte for byte.
+execute_process(COMMAND ${GEN} OUTPUT_FILE ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${GEN} failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${REF} RESULT_VARIABLE diff)
+if(NOT diff EQUAL 0)
+  message(FATAL_ERROR "${REF} is not what ${GEN} makes: regenerate it (gen_fw_log > fw_log.h)")
+endif()
+message(STATUS "${REF} matches the generator")
