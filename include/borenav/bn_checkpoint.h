@@ -24,7 +24,10 @@
  * the payload is the instance's memory image, so a block is meant to be
  * restored by the same build of the firmware (the header fields refuse one
  * from a build with another bn_real, struct layout or byte order).
- * Pointers: bn_nav holds none today; a member that points into caller
+ * Pointers: the one pointer pair in bn_nav, bn_ekf's prediction hook
+ * (hook, hook_ctx; NULL unless a caller sets it), is saved as its value,
+ * valid after a restore in the same program image; set it again after a
+ * restore if it points to per-run data.  A member that points into caller
  * buffers (a future filter history) must be saved by its owner.
  *
  * All functions are reentrant, use no heap and no stdio.

@@ -21,9 +21,9 @@
  * 1e-4 m (a float position pair resolves 1e-8 rad = 0.06 m of latitude in
  * its high word, but the compensated pair tracks to well below a mm; 4 s
  * of a 2e-5 m/s velocity difference is 8e-5 m).  The measured differences
- * are printed so the margins can be seen (docs/firmware.md); measured on
- * the first commit of this file: position 8.4e-7 m, height 1.3e-7 m,
- * velocity 6.2e-7 m/s, attitude 9.7e-8 rad, drilling angles 4.8e-7 rad.
+ * are printed so the margins can be seen (docs/firmware.md); measured when
+ * this was written: position 5.6e-7 m, height 1.5e-7 m, velocity 3.4e-7
+ * m/s, attitude 9.7e-8 rad, drilling angles 4.8e-7 rad.
  */
 #include <math.h>
 #include <stdio.h>
@@ -47,7 +47,7 @@ typedef struct {
 typedef struct {
   fw_epoch e[MAXL];
   int ne;
-  unsigned counts[6];
+  unsigned counts[8];
   int have_counts;
   char lines[4 * MAXL][512];
   int nl;
@@ -101,9 +101,9 @@ static int fw_parse_line(fw_out *o, const char *s)
     o->ne++;
   } else if (buf[0] == 'N' && buf[1] == ' ') {
     tok = strtok_r(buf + 2, " \n", &save);
-    for (i = 0; i < 6 && tok; ++i, tok = strtok_r(NULL, " \n", &save))
+    for (i = 0; i < 8 && tok; ++i, tok = strtok_r(NULL, " \n", &save))
       o->counts[i] = (unsigned)strtoul(tok, NULL, 10);
-    o->have_counts = (i == 6);
+    o->have_counts = (i == 8);
   }
   return 1;
 }
@@ -198,11 +198,12 @@ static int fw_compare(const fw_out *h, const char *path)
   fw_check("max attitude difference (rad)", datt, 2e-5);
   fw_check("max drilling-angle difference (inc, azi, gtf) (rad)", dang, 2e-5);
   if (!t.have_counts || memcmp(t.counts, h->counts, sizeof t.counts) != 0) {
-    printf("FAIL update counts differ (samples, zupt, zaru, height, rejected, predict)\n");
+    printf("FAIL update counts differ (samples, zupt, zaru, height, axial, borehole, rejected, predict)\n");
     fw_fail++;
   } else {
-    printf("ok   update counts equal (samples %u, zupt %u, zaru %u, height %u, rejected %u, predict %u)\n",
-           t.counts[0], t.counts[1], t.counts[2], t.counts[3], t.counts[4], t.counts[5]);
+    printf("ok   update counts equal (samples %u, zupt %u, zaru %u, height %u, axial %u, borehole %u, "
+           "rejected %u, predict %u)\n", t.counts[0], t.counts[1], t.counts[2], t.counts[3],
+           t.counts[4], t.counts[5], t.counts[6], t.counts[7]);
   }
   {
     const fw_epoch *a = &t.e[t.ne - 1], *b = &h->e[h->ne - 1];

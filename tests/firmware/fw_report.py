@@ -39,12 +39,16 @@ FORBIDDEN = {"malloc", "_malloc_r", "free", "_free_r", "calloc", "_calloc_r", "r
              "_realloc_r", "printf", "_printf_r", "vprintf", "vfprintf", "_vfprintf_r",
              "sprintf", "_sprintf_r", "snprintf", "_snprintf_r", "iprintf", "_vfiprintf_r",
              "puts", "_puts_r", "fputs", "fwrite", "_sbrk", "sbrk", "_sbrk_r"}
-ENTRIES = ["bn_nav_step", "bn_nav_aid_height", "bn_nav_get_solution", "bn_nav_init",
+ENTRIES = ["bn_nav_step", "bn_nav_aid_height", "bn_nav_aid_axial_speed", "bn_nav_aid_borehole", "bn_nav_get_solution", "bn_nav_init",
            "bn_survey_angles_from_dcm", "bn_checkpoint_save", "bn_checkpoint_restore"]
 DOUBLE_RE = re.compile(r"^(__aeabi_d\w+|__aeabi_f2d|__aeabi_[il]2d|__aeabi_ul2d|__aeabi_ui2d|"
                        r"sin|cos|tan|sqrt|atan2|atan|asin|acos|exp|log|fmod|floor|"
                        r"__ieee754_\w+(?<!f)|__kernel_(sin|cos|tan|rem_pio2))$")
 GROWTH = 1.10
+# indirect calls the core is allowed on the per-sample path, with the reason
+INDIRECT_OK = {"bn_ekf_predict": "the optional prediction hook bn_ekf.hook (NULL unless a "
+                                 "caller sets it; the host's smoother does): not followed, its "
+                                 "stack is the hook's owner's"}
 
 
 def run(*cmd):
@@ -309,9 +313,12 @@ def main():
             core_funcs.add(line.split("\t")[0].rsplit(":", 1)[-1])
             if "dynamic" in line.split("\t")[-1]:
                 bad += fail("dynamic stack in the core: " + line.strip())
-    for f in sorted(reachable(funcs, "bn_nav_step") | reachable(funcs, "bn_nav_aid_height")):
+    for f in sorted(set().union(*(reachable(funcs, e) for e in ENTRIES[:4]))):
         if funcs.get(f, {}).get("indirect"):
-            bad += fail("indirect call in %s on the per-sample path" % f)
+            if f in INDIRECT_OK:
+                print("note indirect call in %s: %s" % (f, INDIRECT_OK[f]))
+            else:
+                bad += fail("indirect call in %s on the per-sample path" % f)
 
     # ---- soft double on the per-sample path
     cost, dcost, misc = qemu_lines(a.qemu)
@@ -387,26 +394,28 @@ def main():
     for name, (calls, total, mn, mx) in cost.items():
         if calls:
             out.append("| `%s` | %d | %d | %d | %d |" % (name, calls, total // calls, mn, mx))
-        if name.startswith("bn_nav_step") or name == "bn_nav_aid_height":
+        if name.startswith("bn_nav_step") or name.startswith("bn_nav_aid_"):
             total_insn += total
     nsamp = int(misc.get("N", ["0"])[0])
     if nsamp:
         seconds = nsamp / 400.0
         ips = total_insn / seconds
-        out += ["", "The 400 Hz pipeline (every `bn_nav_step` plus the 10 Hz `bn_nav_aid_height`) "
+        out += ["", "The 400 Hz pipeline (every `bn_nav_step` plus the 10 Hz aids `bn_nav_aid_height`, "
+                "`bn_nav_aid_axial_speed`, `bn_nav_aid_borehole`) "
                 "over the log: %d instructions in %.1f s of data = %.0f instructions per sample, "
                 "%.2f M instructions/s; on a 168 MHz Cortex-M4F at CPI 1.0 / 1.25 / 1.5: "
                 "**%.2f %% / %.2f %% / %.2f %%** of the core." % (
                     total_insn, seconds, total_insn / nsamp, ips / 1e6, 100 * ips / 168e6,
                     125 * ips / 168e6, 150 * ips / 168e6)]
         c = dict(cost)
-        if all(k in c and c[k][0] for k in ("bn_nav_step(plain)", "bn_nav_step(predict+zupt+zaru)",
-                                             "bn_nav_aid_height")):
+        aids = ("bn_nav_aid_height", "bn_nav_aid_axial_speed", "bn_nav_aid_borehole")
+        if all(k in c and c[k][0] for k in ("bn_nav_step(plain)", "bn_nav_step(predict+zupt+zaru)")
+               + aids):
             worst = 39 * c["bn_nav_step(plain)"][3] + c["bn_nav_step(predict+zupt+zaru)"][3] + \
-                c["bn_nav_aid_height"][3]
+                sum(c[k][3] for k in aids)
             out.append("Worst 100 ms (39 plain steps at their max, one prediction with ZUPT and "
-                       "ZARU at its max, one height aid): %d instructions = %.2f %% of 100 ms at "
-                       "168 MHz and CPI 1.5." % (worst, 100 * 1.5 * worst / 16.8e6))
+                       "ZARU at its max, the three aids at their max): %d instructions = %.2f %% "
+                       "of 100 ms at 168 MHz and CPI 1.5." % (worst, 100 * 1.5 * worst / 16.8e6))
     out += ["", END]
     table = "\n".join(out)
     os.makedirs(a.build, exist_ok=True)

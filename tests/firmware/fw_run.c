@@ -3,7 +3,10 @@
  * embedded log of fw_log.h (docs/firmware.md walks through it):
  *   - once per IMU sample (400 Hz): bn_nav_step();
  *   - at the filter rate (after each prediction, 10 Hz): bn_nav_aid_height()
- *     with the known height (a pipe tally or a pressure depth in practice);
+ *     with the known height (a pipe tally or a pressure depth in practice),
+ *     bn_nav_aid_axial_speed() with the measured-depth rate (0 here: the
+ *     tool turns in place) and bn_nav_aid_borehole() (no motion across the
+ *     hole; sensor on the spin axis);
  *   - once per output epoch (every 100 samples here): the solution and the
  *     drilling angles (bn_survey_angles_from_dcm);
  *   - at a station (the tool at rest, t = 3 s): bn_checkpoint_save(), a
@@ -13,7 +16,7 @@
  *   E k status flags lat lon h vE vN vU q0 q1 q2 q3 inc azi gtf sflags
  *        one output epoch; lat, lon (rad) and h (m) are doubles, the rest
  *        bn_real, all as hex bit patterns
- *   N n_samples n_zupt n_zaru n_height n_rejected n_predict
+ *   N n_samples n_zupt n_zaru n_height n_axial n_borehole n_rejected n_predict
  *   C name calls total min max   instructions (or cycles) per call
  *   X result 0|failures
  */
@@ -29,11 +32,12 @@
 #include "fw_fmt.h"
 #include "fw_log.h"
 
-enum { C_STEP, C_STEP_PREDICT, C_STEP_PREDICT_ZUPT, C_AID_HEIGHT, C_OUTPUT, C_CKPT_SAVE,
-       C_CKPT_RESTORE, C_N };
+enum { C_STEP, C_STEP_PREDICT, C_STEP_PREDICT_ZUPT, C_AID_HEIGHT, C_AID_AXIAL, C_AID_BOREHOLE,
+       C_OUTPUT, C_CKPT_SAVE, C_CKPT_RESTORE, C_N };
 static const char *const fw_cost_name[C_N] = {
     "bn_nav_step(plain)", "bn_nav_step(predict)", "bn_nav_step(predict+zupt+zaru)",
-    "bn_nav_aid_height", "output(solution+survey_angles)", "bn_checkpoint_save",
+    "bn_nav_aid_height", "bn_nav_aid_axial_speed", "bn_nav_aid_borehole",
+    "output(solution+survey_angles)", "bn_checkpoint_save",
     "bn_checkpoint_restore"};
 
 typedef struct {
@@ -74,6 +78,7 @@ int fw_run(const fw_io *io)
   bn_survey_tool tool;
   bn_survey_tool_cfg tcfg = bn_survey_tool_cfg_default();
   const bn_real v0[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  bn_real x_t[3], y_t[3], a_b[3];
   const double h0 = FW_LOG_H_M;
   fw_line l;
   int fail = 0, k, i;
@@ -87,6 +92,11 @@ int fw_run(const fw_io *io)
   bn_nav_state_set_position(&x0, FW_LOG_LAT_RAD, FW_LOG_LON_RAD, h0);
   if (bn_nav_init(&fw_nav, &cfg, &x0) != BN_OK) fail++;
   if (bn_survey_tool_init(&tool, &tcfg) != BN_OK) fail++;
+  for (i = 0; i < 3; ++i) { /* the tool frame's axes in body axes */
+    x_t[i] = tool.C_t2b[i][0];
+    y_t[i] = tool.C_t2b[i][1];
+    a_b[i] = tool.C_t2b[i][2];
+  }
 
   for (k = 0; k < FW_LOG_N; ++k) {
     bn_sample s;
@@ -112,6 +122,16 @@ int fw_run(const fw_io *io)
       st = bn_nav_aid_height(&fw_nav, h0, BN_R(0.05));
       t1 = fw_now(io);
       fw_add(&cost[C_AID_HEIGHT], t1 - t0);
+      if (st < 0) fail++;
+      t0 = fw_now(io);
+      st = bn_nav_aid_axial_speed(&fw_nav, a_b, BN_R(0.0), BN_R(0.01));
+      t1 = fw_now(io);
+      fw_add(&cost[C_AID_AXIAL], t1 - t0);
+      if (st < 0) fail++;
+      t0 = fw_now(io);
+      st = bn_nav_aid_borehole(&fw_nav, x_t, y_t, v0, BN_R(0.01));
+      t1 = fw_now(io);
+      fw_add(&cost[C_AID_BOREHOLE], t1 - t0);
       if (st < 0) fail++;
     }
 
@@ -174,6 +194,10 @@ int fw_run(const fw_io *io)
   fw_u(&l, fw_nav.n_zaru);
   fw_s(&l, " ");
   fw_u(&l, fw_nav.n_height);
+  fw_s(&l, " ");
+  fw_u(&l, fw_nav.n_axial);
+  fw_s(&l, " ");
+  fw_u(&l, fw_nav.n_borehole);
   fw_s(&l, " ");
   fw_u(&l, fw_nav.n_rejected);
   fw_s(&l, " ");
