@@ -130,6 +130,26 @@ def parse_su(build):
     return su
 
 
+def merge_ci(build, funcs):
+    """add the compiler's call edges (-fcallgraph-info=su .ci files) to the
+    objdump graph; returns (edges in .ci, edges only there)"""
+    n = added = 0
+    edge = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
+    for path in glob.glob(os.path.join(build, "**", "*.ci"), recursive=True):
+        for line in open(path):
+            m = edge.search(line)
+            if not m:
+                continue
+            src, dst = m.group(1).rsplit(":", 1)[-1], m.group(2).rsplit(":", 1)[-1]
+            if src not in funcs:
+                continue  # inlined everywhere or not linked
+            n += 1
+            if dst not in funcs[src]["callees"] and dst in funcs:
+                funcs[src]["callees"].add(dst)
+                added += 1
+    return n, added
+
+
 def worst_stack(funcs, su, entry):
     memo, chain = {}, {}
 
@@ -305,6 +325,10 @@ def main():
               "members the map pulled in" % len(members))
 
     funcs = parse_objdump(elf)
+    n_ci, n_added = merge_ci(a.build, funcs)
+    print("ok   call graph: %d call edges from objdump -d fw.elf, %d from -fcallgraph-info "
+          "call sites (%d edges among them not seen in the disassembly, added)"
+          % (sum(len(f["callees"]) for f in funcs.values()) - n_added, n_ci, n_added))
     su = parse_su(a.build)
     core_funcs = set()
     for path in glob.glob(os.path.join(a.build, "CMakeFiles", "borenav_m4f.dir", "**", "*.su"),
