@@ -409,6 +409,10 @@ def main():
                                           dcost.get(d, "not measured")))
     if not dbl:
         out.append("| none | | |")
+    if "bn_earth_local_eval" in dcost:
+        out += ["", "`bn_earth_local_eval` (called twice per sample: mechanization and the "
+                "filter's interval sums) measured %d instructions per call, its `__aeabi_d2f` "
+                "call sites included." % dcost["bn_earth_local_eval"]]
     out += ["", "Cost per call under QEMU (`-icount shift=0`: instructions; SysTick at 40 "
             "instructions per tick: a 200000-instruction calibration loop measured %s ticks, "
             "5000 expected; an empty timed interval %s instructions):"

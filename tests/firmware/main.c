@@ -17,6 +17,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "borenav/bn_earth.h"
 #include "fw_fmt.h"
 #include "fw_run.h"
 #include "semihost.h"
@@ -115,6 +116,19 @@ int main(void)
   FW_DBENCH("__aeabi_ddiv", vd_a = vd_b / vd_a);
   FW_DBENCH("__aeabi_f2d", vd_a = (double)vf_a);
   FW_DBENCH("__aeabi_d2f", vf_a = (float)vd_b);
+  {
+    /* the Earth model evaluation the per-sample path makes twice per sample
+     * (mechanization, filter sums), with its double-to-float conversions */
+    static volatile float vlat = 0.8915f, vh = 1106.6f;
+    bn_earth_local el;
+    const bn_real v[3] = {0.0f, 0.0f, 0.0f};
+    uint32_t b0, b1;
+    int j;
+    b0 = fw_insn(0);
+    for (j = 0; j < 256; ++j) bn_earth_local_eval(bn_earth_wgs84(), vlat, vh, v, &el);
+    b1 = fw_insn(0);
+    fw_kv("D", "bn_earth_local_eval", (b1 - b0 + 128u) / 256u);
+  }
 
   io.now = fw_insn;
   io.line = fw_print;
