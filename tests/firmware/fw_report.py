@@ -286,7 +286,7 @@ def table_rows(text):
         elif inside and line.startswith("| `"):
             cells = [c.strip() for c in line.strip().strip("|").split("|")]
             try:
-                if len(cells) == 4:    # module: flash linked, RAM
+                if len(cells) == 5:    # module: flash linked, RAM
                     rows[cells[0].strip("`")] = (int(cells[1]), int(cells[3]))
                 elif len(cells) == 2:  # instance struct: its size is RAM
                     rows["struct " + cells[0].strip("`")] = (0, int(cells[1]))
@@ -330,11 +330,12 @@ def main():
           "call sites (%d edges among them not seen in the disassembly, added)"
           % (sum(len(f["callees"]) for f in funcs.values()) - n_added, n_ci, n_added))
     su = parse_su(a.build)
-    core_funcs = set()
+    core_mod = {}
     for path in glob.glob(os.path.join(a.build, "CMakeFiles", "borenav_m4f.dir", "**", "*.su"),
                           recursive=True):
+        mod = os.path.basename(path)[:-len(".c.su")]
         for line in open(path):
-            core_funcs.add(line.split("\t")[0].rsplit(":", 1)[-1])
+            core_mod[line.split("\t")[0].rsplit(":", 1)[-1]] = mod
             if "dynamic" in line.split("\t")[-1]:
                 bad += fail("dynamic stack in the core: " + line.strip())
     for f in sorted(set().union(*(reachable(funcs, e) for e in ENTRIES[:4]))):
@@ -364,6 +365,16 @@ def main():
             continue
         stacks.append((e, d, path))
 
+    # worst stack of any linked function of each module, called from outside
+    mod_stack = {}
+    for f, mod in core_mod.items():
+        if f in funcs:
+            try:
+                d, _ = worst_stack(funcs, su, f)
+            except RuntimeError:
+                continue
+            mod_stack[mod] = max(mod_stack.get(mod, 0), d)
+
     # ---- sizes
     linked = map_flash(mapfile)
     whole = object_sizes(a.build)
@@ -379,16 +390,17 @@ def main():
            "-mfloat-abi=hard -ffunction-sections -fdata-sections`, float core, linked with "
            "`--gc-sections` into the example `fw.elf` (tests/firmware)."
            % run("arm-none-eabi-gcc", "-dumpversion").strip(), "",
-           "| module | flash linked (B) | flash whole object (B) | RAM data+bss (B) |",
-           "|---|---|---|---|"]
+           "| module | flash linked (B) | flash whole object (B) | RAM data+bss (B) | "
+           "worst stack of a call into it (B) |",
+           "|---|---|---|---|---|"]
     for mod in sorted(whole):
-        out.append("| `%s` | %d | %d | %d |" % (mod, linked.get(mod, 0), whole[mod][0],
-                                             whole[mod][1]))
-    out.append("| `total` | %d | %d | %d |" % (sum(v for k, v in linked.items() if k in whole),
-                                             sum(v[0] for v in whole.values()),
-                                             sum(v[1] for v in whole.values())))
+        out.append("| `%s` | %d | %d | %d | %s |" % (mod, linked.get(mod, 0), whole[mod][0],
+                                                  whole[mod][1], mod_stack.get(mod, "-")))
+    out.append("| `total` | %d | %d | %d | %d |" % (
+        sum(v for k, v in linked.items() if k in whole), sum(v[0] for v in whole.values()),
+        sum(v[1] for v in whole.values()), max(mod_stack.values() or [0])))
     libs = "(libm, libgcc, libc)"
-    out.append("| `%s` | %d | - | - |" % (libs, linked.get(libs, 0)))
+    out.append("| `%s` | %d | - | - | - |" % (libs, linked.get(libs, 0)))
     out += ["", "Instances (caller-owned RAM, `sizeof` on the target):", "",
             "| struct | bytes |", "|---|---|"]
     for k in sorted(structs):
