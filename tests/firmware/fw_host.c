@@ -267,7 +267,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "usage: fw_host [--truth | --compare TARGET.txt]\n");
     return 2;
   }
-  fail += fw_fail;
+  if (!(argc == 3 && strcmp(argv[1], "--compare") == 0)) fail += fw_fail; /* compare returned it */
   printf("%d failed\n", fail);
   return fail ? 1 : 0;
 }
