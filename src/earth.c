@@ -7,21 +7,36 @@
 static const bn_earth bn_wgs84 = {
   6378137.0, 6.694379990141317e-3, 7.292115e-5,
   { 9.7803267715, 0.0052790414, 0.0000232718, -0.000003087691089,
-    0.000000004397731, 0.000000000000721 }
+    0.000000004397731, 0.000000000000721 },
+  BN_R(6378137.0), BN_R(6.694379990141317e-3), BN_R(7.292115e-5),
+  { BN_R(9.7803267715), BN_R(0.0052790414), BN_R(0.0000232718), BN_R(-0.000003087691089),
+    BN_R(0.000000004397731), BN_R(0.000000000000721) }
 };
 
 static const bn_earth bn_thesis = {
   6378137.0, 6.694380035512815e-3, 7.291597763887421e-5,
   { 9.7803267715, 0.0052790414, 0.0000232718, -0.000003087691089,
-    0.000000004397731, 0.000000000000721 }
+    0.000000004397731, 0.000000000000721 },
+  BN_R(6378137.0), BN_R(6.694380035512815e-3), BN_R(7.291597763887421e-5),
+  { BN_R(9.7803267715), BN_R(0.0052790414), BN_R(0.0000232718), BN_R(-0.000003087691089),
+    BN_R(0.000000004397731), BN_R(0.000000000000721) }
 };
 
 const bn_earth *bn_earth_wgs84(void) { return &bn_wgs84; }
+
+void bn_earth_refresh(bn_earth *E)
+{
+  int i;
+  E->a_r = (bn_real)E->a_m;
+  E->e2_r = (bn_real)E->e2;
+  E->we_r = (bn_real)E->we_rps;
+  for (i = 0; i < 6; ++i) E->g_r[i] = (bn_real)E->g_a[i];
+}
 const bn_earth *bn_earth_thesis(void) { return &bn_thesis; }
 
 void bn_earth_radii(const bn_earth *E, bn_real lat_rad, bn_real *M_m, bn_real *N_m)
 {
-  bn_real a = (bn_real)E->a_m, e2 = (bn_real)E->e2;
+  bn_real a = E->a_r, e2 = E->e2_r;
   bn_real s = bn_sin(lat_rad);
   bn_real w2 = BN_R(1.0) - e2 * s * s;
   bn_real w = bn_sqrt(w2);
@@ -32,16 +47,16 @@ void bn_earth_radii(const bn_earth *E, bn_real lat_rad, bn_real *M_m, bn_real *N
 
 bn_real bn_earth_gravity(const bn_earth *E, bn_real lat_rad, bn_real h_m)
 {
-  const double *c = E->g_a;
+  const bn_real *c = E->g_r;
   bn_real s = bn_sin(lat_rad);
   bn_real s2 = s * s;
-  return (bn_real)c[0] * (BN_R(1.0) + (bn_real)c[1] * s2 + (bn_real)c[2] * s2 * s2)
-         + ((bn_real)c[3] + (bn_real)c[4] * s2) * h_m + (bn_real)c[5] * h_m * h_m;
+  return c[0] * (BN_R(1.0) + c[1] * s2 + c[2] * s2 * s2) + (c[3] + c[4] * s2) * h_m +
+         c[5] * h_m * h_m;
 }
 
 void bn_earth_rate_l(const bn_earth *E, bn_real lat_rad, bn_real w_ie_l[3])
 {
-  bn_real we = (bn_real)E->we_rps;
+  bn_real we = E->we_r;
   w_ie_l[0] = BN_R(0.0);
   w_ie_l[1] = we * bn_cos(lat_rad);
   w_ie_l[2] = we * bn_sin(lat_rad);
@@ -60,8 +75,8 @@ void bn_earth_transport_rate_l(const bn_earth *E, bn_real lat_rad, bn_real h_m,
 void bn_earth_local_eval(const bn_earth *E, bn_real lat_rad, bn_real h_m,
                          const bn_real v_l[3], bn_earth_local *o)
 {
-  const double *c = E->g_a;
-  bn_real a = (bn_real)E->a_m, e2 = (bn_real)E->e2, we = (bn_real)E->we_rps;
+  const bn_real *c = E->g_r;
+  bn_real a = E->a_r, e2 = E->e2_r, we = E->we_r;
   bn_real s = bn_sin(lat_rad), co = bn_cos(lat_rad);
   bn_real s2 = s * s;
   bn_real w2 = BN_R(1.0) - e2 * s2;
@@ -72,8 +87,8 @@ void bn_earth_local_eval(const bn_earth *E, bn_real lat_rad, bn_real h_m,
   o->cos_lat = co;
   o->M_m = M;
   o->N_m = N;
-  o->g_mps2 = (bn_real)c[0] * (BN_R(1.0) + (bn_real)c[1] * s2 + (bn_real)c[2] * s2 * s2)
-              + ((bn_real)c[3] + (bn_real)c[4] * s2) * h_m + (bn_real)c[5] * h_m * h_m;
+  o->g_mps2 = c[0] * (BN_R(1.0) + c[1] * s2 + c[2] * s2 * s2) + (c[3] + c[4] * s2) * h_m +
+              c[5] * h_m * h_m;
   o->w_ie_l[0] = BN_R(0.0);
   o->w_ie_l[1] = we * co;
   o->w_ie_l[2] = we * s;

@@ -124,6 +124,7 @@ bn_status bn_mech_init(bn_mech *m, const bn_mech_cfg *cfg, const bn_nav_state *x
   if (bn_q_normalize(x.q_b2l) != BN_OK) return BN_E_SINGULAR;
   bn_nav_state_fold(&x);
   m->cfg = *cfg;
+  bn_earth_refresh(&m->cfg.earth); /* the caller may have changed a double */
   m->x = x;
   if (cfg->hold_height) {
     m->x.h_m = cfg->hold_height_m;

@@ -38,12 +38,13 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   if (!n || !cfg || !x0 || cfg->predict_n < 1 || !(cfg->zupt_sigma_mps > BN_R(0.0)))
     return BN_E_ARG;
   n->cfg = *cfg;
+  bn_earth_refresh(&n->cfg.mech.earth);
   st = bn_mech_init(&n->mech, &cfg->mech, x0);
   if (st != BN_OK) return st;
   st = bn_ekf_init(&n->ekf, &cfg->ekf);
   if (st != BN_OK) return st;
   zc = cfg->zupt;
-  zc.we_rps = (bn_real)cfg->mech.earth.we_rps;
+  zc.we_rps = n->cfg.mech.earth.we_r;
   st = bn_zupt_init(&n->zupt, &zc);
   if (st != BN_OK) return st;
   n->since_predict = 0;

@@ -348,7 +348,7 @@ bn_status bn_survey_qc_check(const bn_survey_qc_cfg *cfg, const bn_earth *E, bn_
   q->g_model_mps2 = bn_earth_gravity(E, lat_rad, h_m);
   q->dg_mps2 = q->g_meas_mps2 - q->g_model_mps2;
   if (bn_fabs(q->dg_mps2) > cfg->g_tol_mps2) q->fail |= BN_SURVEY_QC_G;
-  q->w_model_rps = (bn_real)E->we_rps;
+  q->w_model_rps = E->we_r;
   q->w_meas_rps = BN_R(0.0);
   q->dw_rps = BN_R(0.0);
   q->lat_meas_rad = BN_R(0.0);

@@ -29,7 +29,16 @@ typedef struct {
   /** normal gravity g = a1(1 + a2 s^2 + a3 s^4) + (a4 + a5 s^2) h + a6 h^2,
    *  s = sin(lat), h in m, g in m/s^2 (Schwarz and Wei's fit for GRS80) */
   double g_a[6];
+  /** The same constants as bn_real, for the per-sample functions, so that a
+   *  float build converts no double on its hot path (on a Cortex-M4F each
+   *  conversion is a soft-float call).  Filled in the built-in models; after
+   *  changing a double member call bn_earth_refresh() (bn_mech_init and
+   *  bn_nav_init do so on their copies). */
+  bn_real a_r, e2_r, we_r, g_r[6];
 } bn_earth;
+
+/** Refresh the bn_real mirror of a model's constants from its doubles. */
+void bn_earth_refresh(bn_earth *E);
 
 /**
  * WGS84: a = 6378137 m, f = 1/298.257223563 (e^2 = 6.69437999014e-3),
