@@ -38,7 +38,7 @@ imu_model::triad_state::triad_state(std::uint64_t seed, int triad)
 }
 
 imu_model::imu_model(const imu_spec &spec, std::uint64_t seed)
-    : spec_(spec), seed_(seed), st_{triad_state(seed, 0), triad_state(seed, 1)},
+    : spec_(spec), st_{triad_state(seed, 0), triad_state(seed, 1)},
       board_(seed, S_BOARD)
 {
   for (int k = 0; k < 2; ++k) {

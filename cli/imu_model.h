@@ -94,7 +94,6 @@ class imu_model {
                   double *y, bool &sat);
 
   imu_spec spec_;
-  std::uint64_t seed_;
   imu_triad_truth tr_[2];
   triad_state st_[2];
   rng board_;
