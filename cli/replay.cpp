@@ -95,6 +95,9 @@ const char *const kHelp =
     "                      survey to the bit\n"
     "  --min-station-s S   shortest stationary period that makes a station (s),\n"
     "                      default 10\n"
+    "  --no-noise-adaptation  keep the --imu noise model fixed (by default the\n"
+    "                      process noise follows the noise the IMU measures, and\n"
+    "                      a vibrating tool's gyro bias may wander: docs/filter.md)\n"
     "  --smooth            fixed-interval RTS smoother over the whole run after the\n"
     "                      forward filter; rows and sigmas are the smoothed ones\n"
     "                      (temporary disk: about 5.5 kB per prediction epoch)\n"
@@ -133,7 +136,7 @@ struct options {
   std::string zupt = "off";        // auto | FILE | off
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
-  bool smooth = false, backward = false;
+  bool smooth = false, backward = false, no_adapt = false;
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
@@ -330,6 +333,8 @@ int parse_options(int argc, char **argv, options &o)
           ok = false;
         }
       }
+    } else if (a == "--no-noise-adaptation") {
+      ok = flag(o.no_adapt);
     } else if (a == "--smooth") {
       ok = flag(o.smooth);
     } else if (a == "--backward-correction") {
@@ -542,6 +547,7 @@ int cmd_replay(int argc, char **argv)
   ncfg.filter = o.filter() ? 1 : 0;
   ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;
   ncfg.zupt_sigma_mps = static_cast<bn_real>(o.zupt_sigma);
+  ncfg.adapt_noise = o.no_adapt ? 0 : 1;
   ncfg.zupt.g_mps2 = bn_earth_gravity(&cfg.earth, static_cast<bn_real>(lat0),
                                       static_cast<bn_real>(o.h_m));
   {
@@ -706,6 +712,7 @@ int cmd_replay(int argc, char **argv)
 
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
   long k = 0, n_rows = 1;
+  unsigned long n_vib = 0;
   const int kMaxGapWarnings = 5;
   while (got > 0) {
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
@@ -736,6 +743,7 @@ int cmd_replay(int argc, char **argv)
       dt_acc += static_cast<double>(cs.dt_s);
     }
     st = bn_nav_step(&nav, &rec.s);
+    if (nav.flags & BN_NAV_VIBRATING) ++n_vib;
     if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
     if (st < 0) {
       std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_nav_step: %s)\n",
@@ -932,11 +940,13 @@ int cmd_replay(int argc, char **argv)
   if (o.filter())
     std::fprintf(stderr,
                  "borenav replay: filter: %u predictions, %u ZUPT epochs, %u ZARU, %u height "
-                 "updates, %u depth, %u borehole, %u scalar updates rejected by their gate\n",
+                 "updates, %u depth, %u borehole, %u scalar updates rejected by their gate, "
+                 "%u velocity resets, %u samples vibrating\n",
                  static_cast<unsigned>(nav.ekf.n_predict), static_cast<unsigned>(nav.n_zupt),
                  static_cast<unsigned>(nav.n_zaru), static_cast<unsigned>(nav.n_height),
                  static_cast<unsigned>(nav.n_axial), static_cast<unsigned>(nav.n_borehole),
-                 static_cast<unsigned>(nav.ekf.n_reject));
+                 static_cast<unsigned>(nav.ekf.n_reject), static_cast<unsigned>(nav.n_resets),
+                 static_cast<unsigned>(n_vib));
   return EXIT_OK;
 }
 

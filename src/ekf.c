@@ -93,6 +93,8 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
     f->acc = z;
   }
   for (i = 0; i < BN_EKF_NMAX; ++i) f->x_fed[i] = BN_R(0.0);
+  f->q_scale_a = f->q_scale_g = BN_R(1.0);
+  f->q_bg_extra = BN_R(0.0);
   f->hook = NULL;
   f->hook_ctx = NULL;
   f->n_predict = f->n_update = f->n_reject = 0;
@@ -246,8 +248,8 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
         sv += Cm[i][k] * BN_SQ(c->vrw_mps_rts[k]) * Cm[j][k];
         sa += Cm[i][k] * BN_SQ(c->arw_rad_rts[k]) * Cm[j][k];
       }
-      Qv[i][j] = sv * T;
-      Qa[i][j] = sa * T;
+      Qv[i][j] = sv * T * f->q_scale_a;
+      Qa[i][j] = sa * T * f->q_scale_g;
     }
   /* W = P + Qd/2 */
   for (i = 0; i < n; ++i)
@@ -260,7 +262,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     f->W[BN_EKF_BA + i][BN_EKF_BA + i] +=
         BN_R(0.5) * BN_R(2.0) * BN_SQ(c->ba_sigma_mps2[i]) / c->ba_tau_s[i] * T;
     f->W[BN_EKF_BG + i][BN_EKF_BG + i] +=
-        BN_R(0.5) * BN_R(2.0) * BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] * T;
+        BN_R(0.5) * (BN_R(2.0) * BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] + f->q_bg_extra) * T;
   }
   /* P = Phi W Phi^T + Qd/2 (F is free now: reuse it as workspace) */
   bn_mat_mul(n, f->Phi, f->W, f->F);
@@ -271,7 +273,8 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
       f->P[BN_EKF_ATT + i][BN_EKF_ATT + j] += BN_R(0.5) * Qa[i][j];
     }
     f->P[BN_EKF_BA + i][BN_EKF_BA + i] += BN_SQ(c->ba_sigma_mps2[i]) / c->ba_tau_s[i] * T;
-    f->P[BN_EKF_BG + i][BN_EKF_BG + i] += BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] * T;
+    f->P[BN_EKF_BG + i][BN_EKF_BG + i] +=
+        (BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] + BN_R(0.5) * f->q_bg_extra) * T;
   }
   /* the error state propagates too (it is zero after each feedback) */
   {
@@ -297,6 +300,19 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
   for (i = 0; i < n; ++i)
     if (!bn_isfinite(f->P[i][i])) return BN_E_STATE;
   return BN_OK;
+}
+
+void bn_ekf_set_noise(bn_ekf *f, bn_real scale_a, bn_real scale_g, bn_real bg_rw_rps_rts)
+{
+  f->q_scale_a = (scale_a > BN_R(1.0)) ? scale_a : BN_R(1.0);
+  f->q_scale_g = (scale_g > BN_R(1.0)) ? scale_g : BN_R(1.0);
+  f->q_bg_extra = (bg_rw_rps_rts > BN_R(0.0)) ? bg_rw_rps_rts * bg_rw_rps_rts : BN_R(0.0);
+}
+
+void bn_ekf_inflate(bn_ekf *f, int i, bn_real var_add)
+{
+  if (i < 0 || i >= f->n || !(var_add > BN_R(0.0))) return;
+  f->P[i][i] += var_add;
 }
 
 bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_real R,

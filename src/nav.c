@@ -17,6 +17,12 @@ bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
   c.zaru = 1;
   c.predict_n = (uint16_t)((p < BN_R(1.0)) ? BN_R(1.0) : p);
   c.zupt_sigma_mps = BN_R(0.001);
+  c.adapt_noise = 1;
+  c.vib_ratio = BN_R(10.0);
+  c.vib_bg_rw_rps_rts = BN_R(0.0);
+  c.vib_bg_step_rps = BN_R(50.0) * BN_DEG / BN_R(3600.0);
+  c.zupt_reset_n = 5;
+  c.vib_blocks = 2;
   return c;
 }
 
@@ -53,7 +59,10 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   n->flags = 0;
   bn_nav_clear_innov(n);
   n->n_samples = n->n_zupt = n->n_zaru = n->n_height = n->n_rejected = 0;
-  n->n_axial = n->n_borehole = 0;
+  n->n_axial = n->n_borehole = n->n_resets = 0;
+  n->zupt_rej_run = 0;
+  n->vibrating = 0;
+  n->vib_run = 0;
   bn_v3_set(n->w_b_rps, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   return BN_OK;
 }
@@ -87,8 +96,35 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
     bn_ekf_compensate(&n->ekf, raw, &s);
   else
     s = *raw;
-  /* 2. stationary detector on the compensated, unfiltered sample */
-  (void)bn_zupt_step(&n->zupt, &s);
+  /* 2. stationary detector on the compensated, unfiltered sample; each
+   *    completed block also measures the sensor noise, which sets the
+   *    filter's process noise (vibration: thesis sec. 3.3) */
+  if (bn_zupt_step(&n->zupt, &s) == 1 && n->cfg.filter && n->cfg.adapt_noise) {
+    bn_real ka = n->zupt.noise_f_mps2 / n->zupt.cfg.sf_mps2;
+    bn_real kg = n->zupt.noise_w_rps / n->zupt.cfg.sw_rps;
+    /* vibration is sustained: a single noisy block is more likely the start
+     * or stop of a turn (its rate step shows as variance), so it takes
+     * vib_blocks blocks in a row, and the noise scale follows the declared
+     * state, not each block */
+    uint8_t vib;
+    if (ka > n->cfg.vib_ratio || kg > n->cfg.vib_ratio) {
+      if (n->vib_run < 255) n->vib_run++;
+    } else {
+      n->vib_run = 0;
+    }
+    vib = (n->vib_run >= n->cfg.vib_blocks) ? (uint8_t)1 : (uint8_t)0;
+    if (!vib) ka = kg = BN_R(1.0);
+    if (vib != n->vibrating && n->cfg.vib_bg_step_rps > BN_R(0.0)) {
+      /* the gyro means shift when a vibration starts and shift back when it
+       * stops (thesis sec. 3.3): a step in the bias, not a drift */
+      int i;
+      for (i = 0; i < 3; ++i)
+        bn_ekf_inflate(&n->ekf, BN_EKF_BG + i, n->cfg.vib_bg_step_rps * n->cfg.vib_bg_step_rps);
+    }
+    n->vibrating = vib;
+    bn_ekf_set_noise(&n->ekf, ka * ka, kg * kg, n->vibrating ? n->cfg.vib_bg_rw_rps_rts : BN_R(0.0));
+  }
+  if (n->vibrating) n->flags |= BN_NAV_VIBRATING;
   /* 3. interval sums with the state before the step; 4. mechanization */
   if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &n->mech.x, E, &s);
   st = bn_mech_step(&n->mech, &s);
@@ -110,7 +146,26 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
     st = bn_ekf_predict(&n->ekf, &n->mech.x, E);
     if (st < 0) return st;
     if (n->cfg.zupt_on && n->zupt.stationary) {
-      (void)bn_ekf_update_zupt(&n->ekf, &n->mech.x, n->cfg.zupt_sigma_mps, n->last_zupt);
+      if (bn_ekf_update_zupt(&n->ekf, &n->mech.x, n->cfg.zupt_sigma_mps, n->last_zupt) ==
+          BN_REJECTED) {
+        /* The detector says the tool is at rest, the filter says it moves:
+         * after zupt_reset_n such epochs in a row the INS is the one that is
+         * wrong (e.g. after a vibration its errors outgrew its covariance);
+         * open the velocity covariance to the innovation and take the ZUPT. */
+        if (n->cfg.zupt_reset_n && ++n->zupt_rej_run >= n->cfg.zupt_reset_n) {
+          int i;
+          bn_ekf_feedback(&n->ekf, &n->mech.x, E); /* the axes that passed */
+          for (i = 0; i < 3; ++i)
+            bn_ekf_inflate(&n->ekf, BN_EKF_VEL + i,
+                           BN_R(4.0) * n->mech.x.v_l[i] * n->mech.x.v_l[i]);
+          (void)bn_ekf_update_zupt(&n->ekf, &n->mech.x, n->cfg.zupt_sigma_mps, n->last_zupt);
+          n->zupt_rej_run = 0;
+          n->n_resets++;
+          n->flags |= BN_NAV_RESET;
+        }
+      } else {
+        n->zupt_rej_run = 0;
+      }
       bn_nav_count(n, n->last_zupt, 3);
       n->n_zupt++;
       n->flags |= BN_NAV_ZUPT_DONE;

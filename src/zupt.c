@@ -27,6 +27,7 @@ static void bn_zupt_clear_block(bn_zupt *z)
   for (i = 0; i < 3; ++i) z->sdf[i] = z->sdw[i] = BN_R(0.0);
   z->sdf2 = z->sdw2 = BN_R(0.0);
   z->acc_s = BN_R(0.0);
+  z->smf = z->smf2 = z->smw = z->smw2 = BN_R(0.0);
 }
 
 bn_status bn_zupt_init(bn_zupt *z, const bn_zupt_cfg *cfg)
@@ -44,6 +45,7 @@ bn_status bn_zupt_init(bn_zupt *z, const bn_zupt_cfg *cfg)
   z->threshold = (nu + cfg->z_margin * bn_sqrt(BN_R(2.0) * nu)) / W;
   bn_zupt_clear_block(z);
   z->T = BN_R(0.0);
+  z->noise_f_mps2 = z->noise_w_rps = BN_R(0.0);
   for (i = 0; i < 3; ++i) z->f_mean[i] = z->w_mean[i] = z->f0[i] = z->w0[i] = BN_R(0.0);
   z->block_s = BN_R(0.0);
   z->run = 0;
@@ -73,6 +75,15 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
   if (z->k == 0) {
     bn_v3_copy(z->f0, f);
     bn_v3_copy(z->w0, w);
+    z->m0f = bn_v3_norm(f);
+    z->m0w = bn_v3_norm(w);
+  }
+  {
+    bn_real df = bn_v3_norm(f) - z->m0f, dw = bn_v3_norm(w) - z->m0w;
+    z->smf += df;
+    z->smf2 += df * df;
+    z->smw += dw;
+    z->smw2 += dw * dw;
   }
   for (i = 0; i < 3; ++i) {
     bn_real df = f[i] - z->f0[i], dw = w[i] - z->w0[i];
@@ -100,6 +111,12 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
       T /= W;
     }
     z->T = T;
+    {
+      bn_real vf = (z->smf2 - z->smf * z->smf / W) / (W - BN_R(1.0));
+      bn_real vw = (z->smw2 - z->smw * z->smw / W) / (W - BN_R(1.0));
+      z->noise_f_mps2 = bn_sqrt(vf > BN_R(0.0) ? vf : BN_R(0.0));
+      z->noise_w_rps = bn_sqrt(vw > BN_R(0.0) ? vw : BN_R(0.0));
+    }
     z->block_s = z->acc_s;
     if (T < z->threshold) {
       if (z->run < 255) z->run++;

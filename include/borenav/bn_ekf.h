@@ -141,6 +141,10 @@ typedef struct bn_ekf_s {
   /** corrections fed back since the last prediction (sum of x at each
    *  bn_ekf_feedback), for a smoother */
   bn_real x_fed[BN_EKF_NMAX];
+  /** noise of the next prediction: VRW^2 and ARW^2 multiplied by these
+   *  (>= 1), and this gyro-bias random walk added ((rad/s)^2/s), set by
+   *  bn_ekf_set_noise() from the measured sensor noise (vibration) */
+  bn_real q_scale_a, q_scale_g, q_bg_extra;
   bn_ekf_hook_fn hook;                  /**< NULL, or the prediction observer */
   void *hook_ctx;                       /**< its context */
   uint32_t n_predict, n_update, n_reject;
@@ -180,6 +184,23 @@ void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E,
  *         check bn_ekf_health()).
  */
 bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E);
+
+/**
+ * Adapt the next prediction's noise to the measured sensor noise: white
+ * noise scaled by (measured / nominal)^2 (>= 1), and under vibration a gyro
+ * bias random walk (thesis sec. 3.3: the gyro means shift by tens of deg/h
+ * while vibrating and come back after).
+ * @param scale_a, scale_g  multipliers of VRW^2 and ARW^2 (values < 1 are 1)
+ * @param bg_rw_rps_rts    extra gyro-bias random walk (rad/s/sqrt(s)), or 0
+ */
+void bn_ekf_set_noise(bn_ekf *f, bn_real scale_a, bn_real scale_g, bn_real bg_rw_rps_rts);
+
+/**
+ * Add variance to one state (a reset: when the filter is shown wrong, e.g.
+ * a ZUPT rejected epoch after epoch at a detected stop, its covariance is
+ * opened so the measurement can be taken).  P stays positive definite.
+ */
+void bn_ekf_inflate(bn_ekf *f, int i, bn_real var_add);
 
 /**
  * Generic sequential scalar update z = h x + v, v ~ N(0, R), with the dense

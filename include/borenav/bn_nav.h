@@ -35,6 +35,16 @@ typedef struct {
   uint8_t zaru;            /**< 1: ZARU while stationary */
   uint16_t predict_n;      /**< samples per prediction (40 at 400 Hz: 10 Hz) */
   bn_real zupt_sigma_mps;  /**< ZUPT pseudo-measurement sigma (m/s) */
+  uint8_t adapt_noise;     /**< 1: process noise follows the measured sensor noise (default 1) */
+  bn_real vib_ratio;       /**< measured / nominal noise rms above which the tool vibrates (default 10) */
+  uint8_t vib_blocks;      /**< detector blocks in a row above vib_ratio to declare vibration
+                                (default 2): a turn's start shows in one block only */
+  bn_real vib_bg_rw_rps_rts; /**< gyro-bias random walk while vibrating (rad/s/sqrt(s)); default 0 */
+  bn_real vib_bg_step_rps;   /**< 1-sigma gyro-bias step when a vibration starts or stops
+                                  (rad/s); default 50 deg/h, the thesis's mean shifts
+                                  (Y gyro 0 -> 70 deg/h) */
+  uint8_t zupt_reset_n;    /**< ZUPT epochs rejected in a row at a detected stop before the
+                                velocity covariance is opened to take them (default 5; 0 never) */
 } bn_nav_cfg;
 
 /** Solution flags (bit field). */
@@ -42,7 +52,9 @@ enum {
   BN_NAV_STATIONARY = 1,   /**< the detector (or a schedule) says stationary */
   BN_NAV_ZUPT_DONE = 2,    /**< a ZUPT was applied at this step */
   BN_NAV_REJECTED = 4,     /**< an update at this step was rejected by its gate */
-  BN_NAV_UNHEALTHY = 8     /**< the filter's health flags are set (bn_ekf_health) */
+  BN_NAV_UNHEALTHY = 8,    /**< the filter's health flags are set (bn_ekf_health) */
+  BN_NAV_VIBRATING = 16,   /**< the measured noise says the tool vibrates */
+  BN_NAV_RESET = 32        /**< the velocity covariance was opened to take a ZUPT */
 };
 
 typedef struct {
@@ -57,6 +69,10 @@ typedef struct {
   bn_ekf_innov last_zupt[3], last_zaru[3], last_height, last_axial, last_borehole[2];
   bn_real w_b_rps[3];      /**< last compensated body rate (rad/s), for lever arms */
   uint32_t n_samples, n_zupt, n_zaru, n_height, n_axial, n_borehole, n_rejected;
+  uint32_t n_resets;       /**< velocity covariance resets (BN_NAV_RESET) */
+  uint8_t zupt_rej_run;    /**< ZUPT epochs rejected in a row */
+  uint8_t vibrating;       /**< vibration declared (vib_blocks noisy blocks in a row) */
+  uint8_t vib_run;         /**< noisy detector blocks in a row */
 } bn_nav;
 
 /** Defaults for an LN-200 at rate_hz: filter on, ZUPT + ZARU on, prediction

@@ -63,6 +63,12 @@ typedef struct {
   bn_real sdf[3], sdw[3], sdf2, sdw2;
   /* results of the last complete block */
   bn_real T;             /**< last test statistic */
+  bn_real noise_f_mps2;  /**< last block's rms deviation of |f| about its mean (m/s^2):
+                              the measured noise, vibration included; the magnitude, so
+                              that a turning tool (gravity turning in body axes) does
+                              not count as noise */
+  bn_real noise_w_rps;   /**< the same for |w| (rad/s) */
+  bn_real m0f, m0w, smf, smf2, smw, smw2; /**< block sums of |f|, |w| about the first sample's */
   bn_real f_mean[3];     /**< last block mean specific force (m/s^2) */
   bn_real w_mean[3];     /**< last block mean rate (rad/s) */
   bn_real block_s;       /**< length of the last block (s) */
