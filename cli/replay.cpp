@@ -690,7 +690,7 @@ int cmd_replay(int argc, char **argv)
   }
   epoch_t.push_back(reader.t_start());
   station_builder builder(tool, o.tie, lat0, o.h_m);
-  builder.min_epochs = static_cast<std::size_t>(std::ceil(o.min_station_s * o.predict_hz));
+  builder.min_epochs = static_cast<std::size_t>(std::ceil(o.min_station_s * o.rate_hz / ncfg.predict_n));
   std::size_t next_station = 0;
   double f_acc[3] = {0, 0, 0}, w_acc[3] = {0, 0, 0}, dt_acc = 0;
   double axial_int = 0, axial_int_t0 = 0;  // integral of the INS speed along the tool axis

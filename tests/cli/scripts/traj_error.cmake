@@ -1,0 +1,12 @@
+# traj_error.cmake: run a replay, then bound its errors against a truth.
+string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" ";" bounds "${BOUNDS}")
+execute_process(COMMAND ${BN} ${args} -o ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+message(STATUS "${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "replay failed (${rc})")
+endif()
+execute_process(COMMAND ${ERR} ${OUT} ${TRUTH} ${bounds} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "errors beyond the bounds above")
+endif()

@@ -1,0 +1,60 @@
+// traj_error: horizontal, vertical and azimuth errors of a trajectory CSV
+// against a truth CSV with the same rows (matched by t_s), and bounds on
+// them.  Prints the errors; exit 1 when a bound is broken.
+//   traj_error TRAJ TRUTH MAX_H_M END_H_M [MIN_END_H_M]
+// MIN_END_H_M: the end error must be at least this (a scenario-is-hard check).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "table_io.h"
+
+int main(int argc, char **argv)
+{
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: traj_error TRAJ TRUTH MAX_H_M END_H_M [MIN_END_H_M]\n");
+    return 2;
+  }
+  bn::table a, t;
+  std::string err;
+  if (!bn::read_table(argv[1], a, err) || !bn::read_table(argv[2], t, err)) {
+    std::fprintf(stderr, "traj_error: %s\n", err.c_str());
+    return 2;
+  }
+  int ae = a.col("east_m"), an = a.col("north_m"), au = a.col("up_m"), aa = a.col("azimuth_deg");
+  int te = t.col("east_m"), tn = t.col("north_m"), tu = t.col("up_m"), ta = t.col("azimuth_deg");
+  int at = a.col("t_s"), tt = t.col("t_s");
+  if (ae < 0 || an < 0 || te < 0 || tn < 0 || at < 0 || tt < 0 || a.rows.empty()) {
+    std::fprintf(stderr, "traj_error: missing columns or rows\n");
+    return 2;
+  }
+  double mh = 0, mn = 0, me = 0, mu = 0, maz = 0, eh = 0, en = 0, ee = 0;
+  std::size_t j = 0;
+  for (const auto &r : a.rows) {
+    double ts = r[static_cast<std::size_t>(at)];
+    while (j + 1 < t.rows.size() && t.rows[j][static_cast<std::size_t>(tt)] < ts - 1e-6) ++j;
+    const auto &w = t.rows[j];
+    if (std::fabs(w[static_cast<std::size_t>(tt)] - ts) > 1e-6) continue;
+    double dn = r[static_cast<std::size_t>(an)] - w[static_cast<std::size_t>(tn)];
+    double de = r[static_cast<std::size_t>(ae)] - w[static_cast<std::size_t>(te)];
+    double du = r[static_cast<std::size_t>(au)] - w[static_cast<std::size_t>(tu)];
+    double da = std::remainder(r[static_cast<std::size_t>(aa)] - w[static_cast<std::size_t>(ta)], 360.0);
+    mh = std::fmax(mh, std::hypot(dn, de));
+    mn = std::fmax(mn, std::fabs(dn));
+    me = std::fmax(me, std::fabs(de));
+    mu = std::fmax(mu, std::fabs(du));
+    maz = std::fmax(maz, std::fabs(da));
+    eh = std::hypot(dn, de);
+    en = dn;
+    ee = de;
+  }
+  const double max_h = std::atof(argv[3]), end_h = std::atof(argv[4]);
+  const double min_end = argc > 5 ? std::atof(argv[5]) : 0.0;
+  std::printf("max |north| %.2f m, |east| %.2f m, horizontal %.2f m, |up| %.3f m, |azimuth| %.3f deg; "
+              "end north %.2f m, east %.2f m, horizontal %.2f m\n", mn, me, mh, mu, maz, en, ee, eh);
+  bool ok = mh <= max_h && eh <= end_h && eh >= min_end;
+  std::printf("bounds: max horizontal <= %g m, end horizontal in [%g, %g] m: %s\n", max_h, min_end,
+              end_h, ok ? "ok" : "FAIL");
+  return ok ? 0 : 1;
+}
