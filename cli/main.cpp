@@ -20,6 +20,7 @@ const command commands[] = {
   {"help", cmd_help, "list the commands"},
   {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
+  {"calibrate", bn::cmd_calibrate, "accelerometer and gyro calibration from a static multi-position log"},
 };
 
 void usage(FILE *f)
