@@ -13,6 +13,7 @@
 #include "borenav/bn_math.h"
 #include "borenav/bn_mech.h"
 #include "commands.h"
+#include "frontend.h"
 #include "ln200_log.h"
 #include "local_frame.h"
 #include "table_io.h"
@@ -51,6 +52,23 @@ const char *const kHelp =
     "                      the exact rotation-vector update\n"
     "  --no-coning         no two-sample coning correction\n"
     "  --no-sculling       no two-sample sculling correction\n"
+    "Front end (docs/frontend.md):\n"
+    "  --calibration FILE  compensate every sample with the calibration FILE\n"
+    "                      written by borenav calibrate (docs/formats.md)\n"
+    "  --align-seconds N   instead of --attitude: coarse alignment (leveling and\n"
+    "                      gyrocompassing, any orientation) on the mean of the\n"
+    "                      first N s, 0 < N <= 1e6; navigation starts at the end\n"
+    "                      of that window (the first row is at its end time)\n"
+    "  --flp-order M       with --align-seconds: a forward linear predictor of\n"
+    "                      order M (1..4096) per channel filters the window\n"
+    "                      before averaging (thesis 2.3.3); its first M samples\n"
+    "                      are warm-up and not averaged\n"
+    "  --flp-mu MU         the predictor's normalised-LMS step, 0 < MU < 2\n"
+    "                      (default 0.01)\n"
+    "  --lowpass-cutoff W  the thesis's adaptive low-pass (one LMS weight) on\n"
+    "                      every sample, -3 dB at W rad/s (thesis: 0.02); valid\n"
+    "                      only while the tool turns slower than W: replay warns\n"
+    "                      where it does not\n"
     "  --output-rate HZ    rows per second written (Hz), 0 < HZ <= --rate, and\n"
     "                      --rate / HZ a whole number (default: every sample);\n"
     "                      navigation always runs at the log's rate\n"
@@ -74,6 +92,8 @@ struct options {
   bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
   bool time_column = false, increments = false;
   std::string out;  // empty or "-": stdout
+  frontend_options fe;  // calibration, low-pass, alignment, FLP (frontend.h)
+  bool have_flp_mu = false;
 };
 
 int usage_error(const std::string &msg)
@@ -189,6 +209,27 @@ int parse_options(int argc, char **argv, options &o)
         err = a + ": needs a file name";
         ok = false;
       }
+    } else if (a == "--calibration") {
+      ok = value(o.fe.calibration);
+      if (ok && o.fe.calibration.empty()) {
+        err = a + ": needs a file name";
+        ok = false;
+      }
+    } else if (a == "--align-seconds") {
+      ok = value(v) && number_in(a, v, 0, true, 1e6, false, "s", o.fe.align_seconds, err);
+    } else if (a == "--flp-order") {
+      double m = 0;
+      ok = value(v) && number_in(a, v, 1, false, 4096, false, "", m, err);
+      if (ok && m != std::floor(m)) {
+        err = a + ": " + v + " is not a whole number";
+        ok = false;
+      }
+      o.fe.flp_order = static_cast<int>(m);
+    } else if (a == "--flp-mu") {
+      ok = value(v) && number_in(a, v, 0, true, 2, true, "", o.fe.flp_mu, err);
+      o.have_flp_mu = ok;
+    } else if (a == "--lowpass-cutoff") {
+      ok = value(v) && number_in(a, v, 0, true, 1e6, false, "rad/s", o.fe.lowpass_cutoff, err);
     } else if (a == "--hold-height") {
       ok = flag(o.hold_height);
     } else if (a == "--first-order") {
@@ -218,9 +259,15 @@ int parse_options(int argc, char **argv, options &o)
                         : !o.have_lat ? "--lat"
                         : !o.have_lon ? "--lon"
                         : !o.have_h   ? "--height"
-                        : !o.have_att ? "--attitude"
+                        : (!o.have_att && o.fe.align_seconds <= 0) ? "--attitude"
                                       : nullptr;
-  if (missing) return usage_error(std::string(missing) + " is required");
+  if (missing)
+    return usage_error(std::string(missing) + " is required" +
+                       (std::strcmp(missing, "--attitude") ? "" : " (or --align-seconds N)"));
+  if (o.have_att && o.fe.align_seconds > 0)
+    return usage_error("--attitude and --align-seconds exclude each other");
+  if ((o.fe.flp_order > 0 || o.have_flp_mu) && o.fe.align_seconds <= 0)
+    return usage_error("--flp-order and --flp-mu filter the alignment window: they need --align-seconds");
   if (o.output_rate_hz > 0) {
     double ratio = o.rate_hz / o.output_rate_hz;
     double n = std::round(ratio);
@@ -306,27 +353,6 @@ int cmd_replay(int argc, char **argv)
   cfg.hold_height = o.hold_height ? 1 : 0;
   cfg.hold_height_m = static_cast<bn_real>(o.h_m);
 
-  const double lat0 = o.lat_deg * d2r, lon0 = o.lon_deg * d2r;
-  bn_nav_state x0;
-  const bn_real v0[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
-  bn_nav_state_set(&x0, static_cast<bn_real>(lat0), static_cast<bn_real>(lon0),
-                   static_cast<bn_real>(o.h_m), v0, static_cast<bn_real>(o.pitch_deg * d2r),
-                   static_cast<bn_real>(o.roll_deg * d2r),
-                   static_cast<bn_real>(o.azimuth_deg * d2r));
-  // The position is the compensated pair (value + lo): keep the part of the
-  // start position a float cannot hold (0.4 m of latitude) in the lo terms.
-  x0.lat_lo = static_cast<bn_real>(lat0 - static_cast<double>(x0.lat_rad));
-  x0.lon_lo = static_cast<bn_real>(lon0 - static_cast<double>(x0.lon_rad));
-  x0.h_lo = static_cast<bn_real>(o.h_m - static_cast<double>(x0.h_m));
-
-  bn_mech mech;
-  bn_status st = bn_mech_init(&mech, &cfg, &x0);
-  if (st != BN_OK) {
-    std::fprintf(stderr, "borenav replay: the start state is not valid (bn_mech_init: %s)\n",
-                 status_name(st));
-    return EXIT_USAGE;
-  }
-
   std::FILE *in = (o.log == "-") ? stdin : std::fopen(o.log.c_str(), "rb");
   if (!in) {
     std::fprintf(stderr, "borenav replay: cannot open '%s': %s\n", o.log.c_str(),
@@ -358,6 +384,93 @@ int cmd_replay(int argc, char **argv)
     return EXIT_DATA;
   }
 
+  // Front end: calibration and low-pass on every sample; with
+  // --align-seconds the first N s are consumed for the alignment and
+  // navigation starts at the end of that window.
+  frontend fe;
+  if (!fe.setup(o.fe, o.rate_hz, err)) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    close_in();
+    return err.rfind("--", 0) == 0                     ? EXIT_USAGE
+           : err.find("cannot open") != std::string::npos ? EXIT_IO
+                                                          : EXIT_DATA;
+  }
+  long n_fast = 0;
+  auto front_step = [&](ln200_record &r) -> bool {
+    bool fast = false;
+    if (!fe.process(r.s, fast, err)) {
+      std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), r.line_no, err.c_str());
+      return false;
+    }
+    if (fast && n_fast++ == 0)
+      std::fprintf(stderr,
+                   "%s:%ld: warning: the tool turns faster than the low-pass cut-off (%g rad/s): "
+                   "the filter erases body-frame signals there (cross-axial gravity and Earth "
+                   "rate); results are not valid while it turns\n",
+                   reader.name().c_str(), r.line_no, o.fe.lowpass_cutoff);
+    return true;
+  };
+  double t_first = reader.t_start();
+  bn_real C_align[3][3];
+  if (fe.aligning()) {
+    while (got > 0) {
+      if (!front_step(rec)) {
+        close_in();
+        return EXIT_DATA;
+      }
+      fe.add_alignment_sample(rec.s);
+      t_first = rec.t_s;
+      got = reader.next(rec, err);
+      if (fe.alignment_window_full()) break;
+    }
+    if (got < 0) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      close_in();
+      return EXIT_DATA;
+    }
+    if (!fe.alignment_window_full()) {
+      std::fprintf(stderr, "%s: the log ends (%ld samples) before the --align-seconds window of %g s\n",
+                   reader.name().c_str(), fe.alignment_samples(), o.fe.align_seconds);
+      close_in();
+      return EXIT_DATA;
+    }
+    if (!fe.align(C_align, err)) {
+      std::fprintf(stderr, "%s: %s\n", reader.name().c_str(), err.c_str());
+      close_in();
+      return EXIT_NAV;
+    }
+    if (got == 0) {
+      std::fprintf(stderr, "%s: no samples after the --align-seconds window\n", reader.name().c_str());
+      close_in();
+      return EXIT_DATA;
+    }
+  }
+
+  const double lat0 = o.lat_deg * d2r, lon0 = o.lon_deg * d2r;
+  bn_nav_state x0;
+  const bn_real v0[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  bn_nav_state_set(&x0, static_cast<bn_real>(lat0), static_cast<bn_real>(lon0),
+                   static_cast<bn_real>(o.h_m), v0, static_cast<bn_real>(o.pitch_deg * d2r),
+                   static_cast<bn_real>(o.roll_deg * d2r),
+                   static_cast<bn_real>(o.azimuth_deg * d2r));
+  // The position is the compensated pair (value + lo): keep the part of the
+  // start position a float cannot hold (0.4 m of latitude) in the lo terms.
+  x0.lat_lo = static_cast<bn_real>(lat0 - static_cast<double>(x0.lat_rad));
+  x0.lon_lo = static_cast<bn_real>(lon0 - static_cast<double>(x0.lon_rad));
+  x0.h_lo = static_cast<bn_real>(o.h_m - static_cast<double>(x0.h_m));
+
+  if (o.fe.align_seconds > 0) {  // the aligned attitude replaces --attitude
+    bn_dcm_to_q(C_align, x0.q_b2l);
+  }
+  bn_mech mech;
+  bn_status st = bn_mech_init(&mech, &cfg, &x0);
+  if (st != BN_OK) {
+    std::fprintf(stderr, "borenav replay: the start state is not valid (bn_mech_init: %s)\n",
+                 status_name(st));
+    close_in();
+    return EXIT_USAGE;
+  }
+
   const bool to_stdout = o.out.empty() || o.out == "-";
   const std::string part = to_stdout ? std::string() : o.out + ".part";
   std::FILE *out = to_stdout ? stdout : std::fopen(part.c_str(), "wb");
@@ -383,7 +496,7 @@ int cmd_replay(int argc, char **argv)
   table_writer w(out, trajectory_columns());
   w.header();
   double row[13];
-  rows.make(reader.t_start(), mech.x, row);
+  rows.make(t_first, mech.x, row);
   w.row(row);
 
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
@@ -393,6 +506,7 @@ int cmd_replay(int argc, char **argv)
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
       std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
+    if (!front_step(rec)) return fail(EXIT_DATA);
     st = bn_mech_step(&mech, &rec.s);
     if (st < 0) {
       std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_mech_step: %s)\n",
@@ -416,6 +530,13 @@ int cmd_replay(int argc, char **argv)
   if (reader.gaps() > kMaxGapWarnings)
     std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
                  reader.name().c_str(), reader.gaps(), kMaxGapWarnings);
+  if (n_fast > 1)
+    std::fprintf(stderr, "%s: warning: %ld samples in all turned faster than the low-pass cut-off\n",
+                 reader.name().c_str(), n_fast);
+  if (o.fe.align_seconds > 0)
+    std::fprintf(stderr, "borenav replay: aligned on the first %ld samples (%ld averaged%s)\n",
+                 fe.alignment_samples(), fe.averaged_samples(),
+                 o.fe.flp_order > 0 ? " after the FLP warm-up" : "");
   if (rows.flagged)
     std::fprintf(stderr,
                  "borenav replay: warning: %ld rows have pitch within 0.06 deg of +-90 deg, "

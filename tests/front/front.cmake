@@ -39,3 +39,33 @@ bn_calibrate_expect(two_positions 1 "unobservable: the x-axis sensitivities.*y-a
 bn_calibrate_expect(no_output 2 "-o FILE is required" "" "${bn_front_dir}/six.log|${bn_cal_site}")
 bn_calibrate_expect(bad_method 2 "--method: 'best' is not lsq or updown" ""
                     "${bn_front_dir}/six.log|${bn_cal_site}|--method|best|-o|x.cfg")
+
+# borenav replay's front-end options (frontend.h)
+set(bn_rp_site "--rate|10|--lat|51.0794278|--lon|-114.132858|--height|1106.6")
+function(bn_replay_front_expect name rc err_re args)
+  add_test(NAME cli.replay_front.${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli> "-DARGS=replay|${args}"
+                   -DWANT_RC=${rc} "-DERR_RE=${err_re}" -P ${bn_expect})
+  set_tests_properties(cli.replay_front.${name} PROPERTIES LABELS cli FIXTURES_REQUIRED front_logs)
+endfunction()
+file(WRITE ${bn_front_dir}/bad.cfg "accel_bias_mps2 = 0 0 0\naccel_sm = 0 0 0 0 0 0 0 0\ngyro_bias_dph = 0 0 0\n")
+bn_replay_front_expect(align_calibrated 0 "aligned on the first 2900 samples"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--align-seconds|290|--calibration|${bn_front_dir}/six.cfg|--hold-height|-o|${bn_front_dir}/six_traj.csv")
+bn_replay_front_expect(align_flp 0 "aligned on the first 2900 samples \\(2850 averaged after the FLP warm-up\\)"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--align-seconds|290|--flp-order|50|--flp-mu|0.01|--hold-height|-o|${bn_front_dir}/six_flp.csv")
+bn_replay_front_expect(flp_needs_align 2 "--flp-order and --flp-mu filter the alignment window: they need --align-seconds"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--flp-order|50")
+bn_replay_front_expect(att_and_align 2 "--attitude and --align-seconds exclude each other"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--align-seconds|10")
+bn_replay_front_expect(flp_mu_range 2 "--flp-mu: 2 is out of the valid range \\(0, 2\\)"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--align-seconds|10|--flp-mu|2")
+bn_replay_front_expect(bad_calibration 1 "bad\\.cfg:2: accel_sm: expected 9 numbers, found 8"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--calibration|${bn_front_dir}/bad.cfg")
+bn_replay_front_expect(missing_calibration 3 "no_such\\.cfg:0: cannot open"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--calibration|${bn_front_dir}/no_such.cfg")
+bn_replay_front_expect(lowpass_rotating 0 "rotating\\.log:2: warning: the tool turns faster than the low-pass cut-off \\(0\\.02 rad/s\\)"
+  "${bn_front_dir}/rotating.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|0.02|-o|${bn_front_dir}/rot.csv")
+bn_replay_front_expect(lowpass_nyquist 2 "--lowpass-cutoff: 40 rad/s is not below the Nyquist frequency"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|40")
+bn_replay_front_expect(align_too_long 1 "the log ends \\(18500 samples\\) before the --align-seconds window of 5000 s"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--align-seconds|5000")
