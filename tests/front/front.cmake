@@ -69,3 +69,8 @@ bn_replay_front_expect(lowpass_nyquist 2 "--lowpass-cutoff: 40 rad/s is not belo
   "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|40")
 bn_replay_front_expect(align_too_long 1 "the log ends \\(18500 samples\\) before the --align-seconds window of 5000 s"
   "${bn_front_dir}/six.log|${bn_rp_site}|--align-seconds|5000")
+
+target_link_libraries(test_flp_tools PRIVATE bn_host)
+# bench_flp_thesis (tests/bench) uses the FLP helpers of bn_host; benchmarks
+# are defined after the area .cmake files, so the link is deferred.
+cmake_language(DEFER CALL target_link_libraries bench_flp_thesis PRIVATE bn_host)
