@@ -315,6 +315,9 @@ int parse_options(int argc, char **argv, options &o)
     return usage_error("--attitude and --align-seconds exclude each other");
   if ((o.fe.flp_order > 0 || o.have_flp_mu) && o.fe.align_seconds <= 0)
     return usage_error("--flp-order and --flp-mu filter the alignment window: they need --align-seconds");
+  if (o.fe.lowpass_cutoff > 0 && o.zupt == "auto")
+    return usage_error("--lowpass-cutoff with --zupt auto: the stationary detector must see the "
+                       "unfiltered signal (use a --zupt FILE schedule with the low-pass)");
   if (o.hold_height && !o.height_aid.empty())
     return usage_error("--hold-height and --height-aid both fix the height: give one");
   if (o.output_rate_hz > 0) {

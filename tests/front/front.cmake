@@ -74,3 +74,5 @@ target_link_libraries(test_flp_tools PRIVATE bn_host)
 # bench_flp_thesis (tests/bench) uses the FLP helpers of bn_host; benchmarks
 # are defined after the area .cmake files, so the link is deferred.
 cmake_language(DEFER CALL target_link_libraries bench_flp_thesis PRIVATE bn_host)
+bn_replay_front_expect(lowpass_with_detector 2 "--lowpass-cutoff with --zupt auto: the stationary detector must see the unfiltered signal"
+  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|0.02|--zupt|auto")
