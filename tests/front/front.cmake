@@ -16,7 +16,7 @@ set(bn_cal_site "--rate|10|--lat|51.0794278|--height|1106.6")
 
 add_test(NAME cli.calibrate.gen_logs
          COMMAND ${CMAKE_COMMAND} -E chdir ${bn_front_dir} sh -c
-                 "$<TARGET_FILE:gen_positions> -o six.log && $<TARGET_FILE:gen_positions> --ups z,-z -o two.log && $<TARGET_FILE:gen_positions> --rotating -o rotating.log")
+                 "$<TARGET_FILE:gen_positions> -o six.log && $<TARGET_FILE:gen_positions> --ups z,-z -o two.log && $<TARGET_FILE:gen_positions> --rotating -o rotating.log && $<TARGET_FILE:gen_positions> --noise-free -o clean.log && $<TARGET_FILE:gen_positions> --error-free -o exact.log")
 set_tests_properties(cli.calibrate.gen_logs PROPERTIES LABELS cli FIXTURES_SETUP front_logs)
 
 # name, exit code, stderr regex, stdout regexes ('|'), arguments after `calibrate`
@@ -76,3 +76,30 @@ target_link_libraries(test_flp_tools PRIVATE bn_host)
 cmake_language(DEFER CALL target_link_libraries bench_flp_thesis PRIVATE bn_host)
 bn_replay_front_expect(lowpass_with_detector 2 "--lowpass-cutoff with --zupt auto: the stationary detector must see the unfiltered signal"
   "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|0.02|--zupt|auto")
+
+# End to end, error-free: the first hold is +z up at azimuth 0.7 rad =
+# 40.1070457 deg, pitch = roll = 0.  Exact readings aligned over 290 s give
+# it to rounding (the CSV's 1e-7 deg); the regexes accept +-1e-5 deg
+# (1.7e-7 rad, inside the issue's 1e-6 rad; float: the 1e-7 relative
+# rounding of the rates moves the azimuth by ~2e-7 rad).
+set(bn_att_re "290\\.000000,[^\n]*,-?0\\.00000[0-9]+,-?0\\.00000[0-9]+,40\\.1070[345][0-9]*\n")
+add_test(NAME cli.replay_front.align_exact
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_front_dir}/exact.log|${bn_rp_site}|--align-seconds|290|--hold-height"
+                 -DWANT_RC=0 "-DOUT_RE=${bn_att_re}" -P ${bn_expect})
+set_tests_properties(cli.replay_front.align_exact PROPERTIES LABELS cli FIXTURES_REQUIRED front_logs)
+# With sensor errors but no noise, the calibration recovers the errors
+# exactly (the model is exact), so calibrate -> replay --calibration gives
+# the true attitude again.
+add_test(NAME cli.calibrate.clean
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=calibrate|${bn_front_dir}/clean.log|${bn_cal_site}|-o|${bn_front_dir}/clean.cfg"
+                 -DWANT_RC=0 -P ${bn_expect})
+set_tests_properties(cli.calibrate.clean PROPERTIES LABELS cli FIXTURES_REQUIRED front_logs
+                     FIXTURES_SETUP front_clean_cal)
+add_test(NAME cli.replay_front.align_calibrated_exact
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_front_dir}/clean.log|${bn_rp_site}|--calibration|${bn_front_dir}/clean.cfg|--align-seconds|290|--hold-height"
+                 -DWANT_RC=0 "-DOUT_RE=${bn_att_re}" -P ${bn_expect})
+set_tests_properties(cli.replay_front.align_calibrated_exact PROPERTIES LABELS cli
+                     FIXTURES_REQUIRED "front_logs;front_clean_cal")

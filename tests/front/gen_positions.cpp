@@ -1,9 +1,11 @@
 // gen_positions: writes the simulated multi-position calibration session of
 // six_position.h as an LN-200 text log (10 Hz rates, docs/formats.md) for
 // the CLI tests of `borenav calibrate`.
-//   gen_positions [--ups LIST] [--seed N] [--rotating] -o LOG
+//   gen_positions [--ups LIST] [--seed N] [--rotating] [--noise-free] [--error-free] -o LOG
 // LIST: comma-separated body directions that point up, e.g. z,-z,x,-x,y,-y
 // (the default).  --rotating writes a log that turns at 3 deg/s throughout.
+// --noise-free: no white noise (the sensor errors stay); --error-free: no
+// noise and no sensor errors (exact readings).
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -53,12 +55,20 @@ int main(int argc, char **argv)
       }
     } else if (a == "--seed" && i + 1 < argc) {
       s.seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--noise-free" || a == "--error-free") {
+      s.sd_f = s.sd_w = 0.0;
+      if (a == "--error-free")
+        for (int r = 0; r < 3; ++r) {
+          s.ba[r] = s.bg[r] = 0.0;
+          for (int c = 0; c < 3; ++c) s.Sa[r][c] = 0.0;
+        }
     } else if (a == "--rotating") {
       rotating = true;
     } else if (a == "-o" && i + 1 < argc) {
       out = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: gen_positions [--ups LIST] [--seed N] [--rotating] -o LOG\n");
+      std::fprintf(stderr, "usage: gen_positions [--ups LIST] [--seed N] [--rotating] [--noise-free] "
+                           "[--error-free] -o LOG\n");
       return 2;
     }
   }
