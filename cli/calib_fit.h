@@ -30,8 +30,8 @@ struct calib_block {
   long line0 = 0, line1 = 0;  // first and last log line
   long n = 0;                 // samples
   double T = 0;               // total duration (s)
-  double f[3] = {0, 0, 0};    // mean specific force (m/s^2), time weighted
-  double w[3] = {0, 0, 0};    // mean rate (rad/s), time weighted
+  double f[3] = {0, 0, 0};    // mean specific force (m/s^2) over the samples (each an interval mean)
+  double w[3] = {0, 0, 0};    // mean rate (rad/s) over the samples
   double m2f[3] = {0, 0, 0};  // sum of squared deviations of per-sample f about the mean
   double m2w[3] = {0, 0, 0};  // same for w
 };
