@@ -212,5 +212,51 @@ int main(void)
                     H2((double)bn_lpf_mu(RL(0.02), RL(dt)), wv * dt)),
                0.0, BN_REAL_IS_FLOAT ? 0.1 : 0.02);
   }
+  /* 6. six channels on a bn_sample: the rates are filtered, so constant
+   * rates pass unchanged whatever dt (DC gain 1, start at the first sample),
+   * and a step in f_z after 50 s of 1 Hz samples reaches 63 %; NaN and
+   * dt <= 0 are refused with the state unchanged */
+  {
+    bn_lpf_imu f;
+    bn_lpf_cfg c = bn_lpf_cfg_default();
+    bn_sample s, o;
+    int n, j;
+    double worst = 0.0;
+    bn_lpf_imu_init(&f, &c);
+    for (n = 0; n < 20; ++n) {
+      double dt = (n % 3 == 0) ? 1.5 : 1.0;
+      s.dt_s = RL(dt);
+      for (j = 0; j < 3; ++j) {
+        s.dtheta_b[j] = RL(1e-4 * (j + 1) * dt);
+        s.dv_b[j] = RL((j == 2 ? 9.8 : 0.1 * j) * dt);
+      }
+      bn_lpf_imu_step(&f, &s, &o);
+      for (j = 0; j < 3; ++j) {
+        worst = fmax(worst, fabs((double)o.dtheta_b[j] / dt - 1e-4 * (j + 1)) / 1e-4);
+        worst = fmax(worst, fabs((double)o.dv_b[j] / dt - (j == 2 ? 9.8 : 0.1 * j)) / 9.8);
+      }
+    }
+    check_near("imu: constant rates pass with varying dt (relative)", worst, 0.0,
+               BN_REAL_IS_FLOAT ? 1e-6 : 1e-14, 0.0);
+    {
+      bn_real y0 = RL(0.0);
+      s.dt_s = RL(1.0);
+      for (j = 0; j < 3; ++j) { s.dtheta_b[j] = RL(0.0); s.dv_b[j] = RL(0.0); }
+      s.dv_b[2] = RL(10.8);
+      for (n = 0; n < 50; ++n) bn_lpf_imu_step(&f, &s, &o);
+      y0 = o.dv_b[2];
+      /* from 9.8 toward 10.8: after 50 samples 1 - (1-mu)^50 of the step
+       * (63.2 % at tau = 50.0017 s, so 63.21 % minus a hair) */
+      check_near("imu: step in f_z after 50 s at 0.02 rad/s (fraction)", (double)y0 - 9.8,
+                 1.0 - pow(1.0 - (double)f.ch[5].mu, 50.0), BN_REAL_IS_FLOAT ? 2e-5 : 1e-12, 0.0);
+      check_near("... which is 1 - 1/e to 3e-5", (double)y0 - 9.8, 1.0 - exp(-1.0), 3e-5 + (BN_REAL_IS_FLOAT ? 2e-5 : 0.0), 0.0);
+      s.dv_b[0] = RL(NAN);
+      check_true("imu: NaN refused", bn_lpf_imu_step(&f, &s, &o) == BN_E_NANINF);
+      check_true("imu: state unchanged after NaN", f.ch[5].w == y0);
+      s.dv_b[0] = RL(0.0);
+      s.dt_s = RL(0.0);
+      check_true("imu: dt = 0 refused", bn_lpf_imu_step(&f, &s, &o) == BN_E_ARG);
+    }
+  }
   return check_failures();
 }
