@@ -103,3 +103,4 @@ add_test(NAME cli.replay_front.align_calibrated_exact
                  -DWANT_RC=0 "-DOUT_RE=${bn_att_re}" -P ${bn_expect})
 set_tests_properties(cli.replay_front.align_calibrated_exact PROPERTIES LABELS cli
                      FIXTURES_REQUIRED "front_logs;front_clean_cal")
+target_link_libraries(test_flp_arw PRIVATE bn_host)
