@@ -26,6 +26,7 @@ const command commands[] = {
   {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
   {"calibrate", bn::cmd_calibrate, "accelerometer and gyro calibration from a static multi-position log"},
+  {"simulate", bn::cmd_simulate, "simulate an error-free IMU log, its truth and depth log"},
 };
 
 void usage(FILE *f)
