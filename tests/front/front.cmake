@@ -104,3 +104,14 @@ add_test(NAME cli.replay_front.align_calibrated_exact
 set_tests_properties(cli.replay_front.align_calibrated_exact PROPERTIES LABELS cli
                      FIXTURES_REQUIRED "front_logs;front_clean_cal")
 target_link_libraries(test_flp_arw PRIVATE bn_host)
+
+# The simulator's error-free static preset (data/sim/static_1hz.log: level
+# within 0.3/-0.2 deg, heading 97.675 deg, 20 min at 1 Hz), aligned by
+# replay on its first 600 s: the true attitude within 5e-5 deg (8.7e-7 rad,
+# inside the issue's 1e-6 rad; measured 0 in double, 1e-5 deg in float).
+add_test(NAME cli.replay_front.align_sim_static
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${PROJECT_SOURCE_DIR}/data/sim/static_1hz.log|--rate|1|--lat|51.0794278|--lon|-114.132858|--height|1106.6|--align-seconds|600|--hold-height"
+                 -DROW=1 "-DCOLS=11|12|13" "-DWANT=0.3|-0.2|97.675" -DTOL=0.00005
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/check_row.cmake)
+set_tests_properties(cli.replay_front.align_sim_static PROPERTIES LABELS cli)
