@@ -272,7 +272,7 @@ int cmd_calibrate(int argc, char **argv)
                 fr.gyro_rms_resid[0] / kDph, fr.gyro_rms_resid[1] / kDph, fr.gyro_rms_resid[2] / kDph);
     for (const std::string &n : fr.notes) std::printf("# note: %s\n", n.c_str());
     for (int i = 0; i < 3; ++i)
-      if (fr.dof > 0 && fr.accel_bias_sd_resid[i] > 3.0 * fr.accel_bias_sd[i])
+      if (fr.dof > 0 && fr.accel_bias_sd_resid[i] > 3.0 * fr.accel_bias_sd[i] + 1e-9)
         std::printf("# warning: axis %c residuals exceed the noise 3x: the positions are not on their "
                     "nominal orientations or the bias drifted; trust sd_resid\n", "xyz"[i]);
   } else {

@@ -115,3 +115,16 @@ add_test(NAME cli.replay_front.align_sim_static
                  -DROW=1 "-DCOLS=11|12|13" "-DWANT=0.3|-0.2|97.675" -DTOL=0.00005
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/check_row.cmake)
 set_tests_properties(cli.replay_front.align_sim_static PROPERTIES LABELS cli)
+
+# The simulator's six calibration presets (borenav simulate --preset
+# cal-xup ... cal-zdown, error-free), concatenated: calibrate must find the
+# six windows with the orientations the presets name and fit zero errors
+# (7 decimals of the report), which ties calibrate's axes to the simulator's.
+add_test(NAME cli.calibrate.sim_presets
+         COMMAND ${CMAKE_COMMAND} -E chdir ${bn_front_dir} sh -c
+                 "rm -f sim6.log && for p in cal-xup cal-xdown cal-yup cal-ydown cal-zup cal-zdown; do $<TARGET_FILE:borenav_cli> simulate --preset $p --rate 1 --form rates -o $p.log && grep -v '^#' $p.log >> sim6.log || exit 1; done")
+set_tests_properties(cli.calibrate.sim_presets PROPERTIES LABELS cli FIXTURES_SETUP front_sim6)
+bn_calibrate_expect(sim_six 0 "lsq calibration written to"
+  "6 static windows|\n1,[^\n]*,\\+x,|\n2,[^\n]*,-x,|\n3,[^\n]*,\\+y,|\n4,[^\n]*,-y,|\n5,[^\n]*,\\+z,|\n6,[^\n]*,-z,|b_x_mps2,-?0\\.0000000,|S_xy,-?0\\.0000000,|S_zz,-?0\\.0000000,|bg_y_dph,-?0\\.0000,"
+  "${bn_front_dir}/sim6.log|--rate|1|--lat|51.0794278|--height|1106.6|-o|${bn_front_dir}/sim6.cfg")
+set_tests_properties(cli.calibrate.sim_six PROPERTIES FIXTURES_REQUIRED "front_logs;front_sim6")
