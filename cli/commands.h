@@ -14,6 +14,7 @@ int cmd_replay(int argc, char **argv);  // replay.cpp: LN-200 log -> trajectory 
 int cmd_survey(int argc, char **argv);  // cli/survey.cpp
 int cmd_calibrate(int argc, char **argv);  // calibrate.cpp: static multi-position log -> calibration file
 int cmd_simulate(int argc, char **argv);  // simulate.cpp
+int cmd_allan(int argc, char **argv);   // cli/allan.cpp
 
 }  // namespace bn
 #endif
