@@ -19,7 +19,7 @@
 #include "borenav/bn_flp.h"
 #include "check.h"
 #include "flp_tools.h"
-#include "rng.h"
+#include "test_rng.h"
 
 int main()
 {

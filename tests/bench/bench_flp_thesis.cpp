@@ -29,7 +29,7 @@
 #include "borenav/bn_align.h"
 #include "borenav/bn_flp.h"
 #include "flp_tools.h"
-#include "rng.h"
+#include "test_rng.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <functional>
 #include <vector>
 
-#include "rng.h"
+#include "test_rng.h"
 
 namespace sixpos {
 

@@ -24,7 +24,7 @@
 #include "borenav/bn_align.h"
 #include "borenav/bn_earth.h"
 #include "check.h"
-#include "rng.h"
+#include "test_rng.h"
 
 #define RL(x) ((bn_real)(x))
 static const double PI = 3.14159265358979323846;

@@ -21,7 +21,7 @@
 
 #include "borenav/bn_flp.h"
 #include "check.h"
-#include "rng.h"
+#include "test_rng.h"
 
 #define RL(x) ((bn_real)(x))
 

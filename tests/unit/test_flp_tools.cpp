@@ -11,7 +11,7 @@
 
 #include "check.h"
 #include "flp_tools.h"
-#include "rng.h"
+#include "test_rng.h"
 #include "sym_eigen.h"
 
 int main()

@@ -1,5 +1,5 @@
 /*
- * rng.h: a seeded, portable Gaussian generator for tests (the same numbers
+ * test_rng.h: a seeded, portable Gaussian generator for tests (the same numbers
  * on every platform and compiler, unlike std::normal_distribution):
  * SplitMix64 for the uniform stream, Box-Muller for the normal deviates.
  * Header-only, C99 and C++.
