@@ -293,12 +293,19 @@ int cmd_calibrate(int argc, char **argv)
   info.header_comments.push_back(line);
   info.header_comments.push_back("model: l_a = (I + accel_sm) f + accel_bias, l_w = (I + gyro_sm) w + gyro_bias");
   if (lsq) {
-    std::snprintf(line, sizeof line, "accel_bias_sd_mps2 = %.3g %.3g %.3g", fr.accel_bias_sd[0],
-                  fr.accel_bias_sd[1], fr.accel_bias_sd[2]);
+    // the larger of the two estimates: the white-noise one misses bias
+    // instability, the residual one needs redundancy (docs/frontend.md)
+    auto mx = [](double a, double b) { return a > b ? a : b; };
+    info.extra_lines.push_back("# standard deviations: the larger of the noise- and residual-based estimates");
+    std::snprintf(line, sizeof line, "accel_bias_sd_mps2 = %.3g %.3g %.3g",
+                  mx(fr.accel_bias_sd[0], fr.accel_bias_sd_resid[0]),
+                  mx(fr.accel_bias_sd[1], fr.accel_bias_sd_resid[1]),
+                  mx(fr.accel_bias_sd[2], fr.accel_bias_sd_resid[2]));
     info.extra_lines.push_back(line);
     std::string s = "accel_sm_sd =";
     for (int i = 0; i < 9; ++i) {
-      std::snprintf(line, sizeof line, " %.3g", fr.accel_sm_sd[i / 3][i % 3]);
+      std::snprintf(line, sizeof line, " %.3g",
+                    mx(fr.accel_sm_sd[i / 3][i % 3], fr.accel_sm_sd_resid[i / 3][i % 3]));
       s += line;
     }
     info.extra_lines.push_back(s);

@@ -128,3 +128,4 @@ bn_calibrate_expect(sim_six 0 "lsq calibration written to"
   "6 static windows|\n1,[^\n]*,\\+x,|\n2,[^\n]*,-x,|\n3,[^\n]*,\\+y,|\n4,[^\n]*,-y,|\n5,[^\n]*,\\+z,|\n6,[^\n]*,-z,|b_x_mps2,-?0\\.0000000,|S_xy,-?0\\.0000000,|S_zz,-?0\\.0000000,|bg_y_dph,-?0\\.0000,"
   "${bn_front_dir}/sim6.log|--rate|1|--lat|51.0794278|--height|1106.6|-o|${bn_front_dir}/sim6.cfg")
 set_tests_properties(cli.calibrate.sim_six PROPERTIES FIXTURES_REQUIRED "front_logs;front_sim6")
+target_link_libraries(test_calib_lsq_ln200 PRIVATE bn_host)
