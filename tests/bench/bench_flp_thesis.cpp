@@ -21,7 +21,9 @@
 // Then learning curves (ensemble-mean squared prediction error) for mu,
 // 0.2 mu and 0.1 mu at M = 50 (thesis Fig. 3.4), and alignment accuracy
 // against the prediction of bn_align_predict.
-// Run: cmake --build build/dbl --target bench   (or build/dbl/tests/bench_flp_thesis)
+// A second table repeats the FLP part on the project's LN-200 error model
+// (cli/imu_model.h: with Gauss-Markov instability and quantization).
+// Run: cmake --build build/dbl --target bench   (or build/dbl/tests/bench_flp_thesis; 25 s)
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -29,6 +31,7 @@
 #include "borenav/bn_align.h"
 #include "borenav/bn_flp.h"
 #include "flp_tools.h"
+#include "imu_model.h"
 #include "test_rng.h"
 
 namespace {
@@ -37,7 +40,8 @@ const double kPi = 3.14159265358979323846, kDeg = kPi / 180.0, kWe = 7.292115e-5
 const double kLat = 51.0794278 * kDeg, kAz = 97.675 * kDeg, kG = 9.8082498;
 const double kSdGyro = 0.07 * kDeg / 60.0;  // rad/s per 1 s sample
 const double kSdAcc = 0.001;                // m/s^2 per 1 s sample
-const long kN = 48 * 3600, kSkip = 8 * 3600, kEst = 1200;
+const long kN = 48 * 3600, kEst = 1200;
+long kSkip = 8 * 3600;  // statistics start here (the IMU-model run is shorter)
 
 struct channel {
   const char *name;
@@ -101,8 +105,8 @@ result run(const std::vector<double> &x, int M, bool thesis, double mu_scale = 1
     if (static_cast<long>(k) >= kSkip) ws += static_cast<double>(bn_flp_weight_sum(&f));
   }
   r.wsum = ws / static_cast<double>(static_cast<long>(x.size()) - kSkip);
-  if (r.diverged) return r;
   stats(x, kSkip, r.mean_in, r.sd_in);
+  if (r.diverged) return r;
   stats(y, kSkip, r.mean_out, r.sd_out);
   std::vector<double> xs(x.begin() + kSkip, x.end()), ys(y.begin() + kSkip, y.end());
   r.adev1_in = bn::allan_deviation(xs, 1.0, 1);
@@ -193,6 +197,70 @@ int main()
     std::printf("# gyro x, M = 50, mean kept: lambda_min %.3g, lambda_max %.3g, mu_thesis %.3g, "
                 "mu_thesis M r0 = %.2f\n", e2.lambda_min, e2.lambda_max, e2.mu_thesis,
                 e2.mu_thesis * 50 * e2.power);
+  }
+
+  // The same on the project's LN-200 error model (cli/imu_model.h, built-in
+  // ln200: turn-on bias, Gauss-Markov instability 0.1 deg/h / 300 s and
+  // 50 ug / 600 s, white noise, quantization, scale factor, misalignment),
+  // 400 Hz averaged to 1 Hz as the thesis did, 12 h, statistics over the
+  // last 10 h (Allan at 3000 s from 12 clusters: +-20 %).
+  {
+    bn::imu_spec spec;
+    bn::imu_spec_builtin("ln200", spec);
+    bn::imu_model m(spec, 2028);
+    bn::imu_conditions still;
+    const double dt = 1.0 / 400.0;
+    const double C_az[2] = {std::cos(kAz), std::sin(kAz)};
+    // level, heading kAz: body x = East cos - North sin ... w_b = C^T w_l
+    const double wl[3] = {0, kWe * std::cos(kLat), kWe * std::sin(kLat)}, fl[3] = {0, 0, kG};
+    // C_b2l for pitch = roll = 0: rows [cps, sps, 0; -sps, cps, 0; 0, 0, 1]
+    double C[3][3] = {{C_az[0], C_az[1], 0}, {-C_az[1], C_az[0], 0}, {0, 0, 1}};
+    double xth[3], xv[3];
+    for (int j = 0; j < 3; ++j) {
+      xth[j] = (C[0][j] * wl[0] + C[1][j] * wl[1] + C[2][j] * wl[2]) * dt;
+      xv[j] = (C[0][j] * fl[0] + C[1][j] * fl[1] + C[2][j] * fl[2]) * dt;
+    }
+    const long n1 = 12 * 3600;
+    std::vector<double> ch6[6];
+    for (auto &v : ch6) v.reserve(n1);
+    double t = 0;
+    for (long k = 0; k < n1; ++k) {
+      double sw[3] = {0, 0, 0}, sf[3] = {0, 0, 0};
+      for (int j = 0; j < 400; ++j) {
+        t += dt;
+        bn::imu_output o = m.apply(xth, xv, dt, t, still);
+        for (int i = 0; i < 3; ++i) { sw[i] += o.dtheta[i]; sf[i] += o.dv[i]; }
+      }
+      for (int i = 0; i < 3; ++i) { ch6[i].push_back(sw[i]); ch6[3 + i].push_back(sf[i]); }
+    }
+    kSkip = 2 * 3600;
+    std::printf("\n# the same on the ln200 error model (12 h, 400 Hz averaged to 1 Hz, statistics over the last 10 h)\n"
+                "| channel | M | form | per-sample sd in | out | thesis metric | Allan sigma(tau) sqrt(tau), in -> out, tau = 1 s | 3000 s | mean weight sum |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
+    const int idx[4] = {0, 1, 3, 5};
+    const char *names[4] = {"gyro x", "gyro y", "accel x", "accel z"};
+    for (int c = 0; c < 4; ++c) {
+      const std::vector<double> &x = ch6[idx[c]];
+      const bool gyro = idx[c] < 3;
+      int Ms[2] = {50, 300};
+      for (int mi = 0; mi < 2; ++mi)
+        for (int form = 0; form < 3; ++form) {
+          result r = run(x, Ms[mi], form < 2, form == 1 ? 0.1 : 1.0);
+          if (r.diverged) {
+            std::printf("| %s | %d | %s | %.3g | diverged (BN_E_STATE) | | | | |\n", names[c], Ms[mi], forms[form], r.sd_in);
+            continue;
+          }
+          double ratio = r.sd_out / r.sd_in;
+          if (gyro)
+            std::printf("| %s | %d | %s | %.3g | %.3g | \"ARW\" %.4f deg/sqrt(h) | %.4f -> %.4f deg/sqrt(h) | %.4f -> %.4f | %.4f |\n",
+                        names[c], Ms[mi], forms[form], r.sd_in, r.sd_out, 0.07 * ratio, arw(r.adev1_in),
+                        arw(r.adev1_out), arw(r.adevL_in), arw(r.adevL_out), r.wsum);
+          else
+            std::printf("| %s | %d | %s | %.3g | %.3g | reduced %.0f %% | %.3g -> %.3g m/s/sqrt(s) | %.3g -> %.3g | %.4f |\n",
+                        names[c], Ms[mi], forms[form], r.sd_in, r.sd_out, 100.0 * (1.0 - ratio), r.adev1_in,
+                        r.adev1_out, r.adevL_in, r.adevL_out, r.wsum);
+        }
+    }
   }
 
   // learning curves, thesis form, M = 50, gyro x: ensemble of 200 runs
