@@ -129,3 +129,4 @@ bn_calibrate_expect(sim_six 0 "lsq calibration written to"
   "${bn_front_dir}/sim6.log|--rate|1|--lat|51.0794278|--height|1106.6|-o|${bn_front_dir}/sim6.cfg")
 set_tests_properties(cli.calibrate.sim_six PROPERTIES FIXTURES_REQUIRED "front_logs;front_sim6")
 target_link_libraries(test_calib_lsq_ln200 PRIVATE bn_host)
+target_link_libraries(test_lpf_vibration PRIVATE bn_host)
