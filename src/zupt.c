@@ -93,6 +93,20 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
     z->sdw2 += dw * dw;
   }
   z->acc_s += s->dt_s;
+  if (z->stationary && z->mode == BN_ZUPT_AUTO) {
+    /* Leave at once on a sample far outside the rest hypothesis (7 sigma of
+     * the magnitude tests, bias budgets as dead zones; 7 sigma: a false exit
+     * at rest once in 4e10 samples): a vibration or a turn
+     * that starts within a block would otherwise be taken for rest until
+     * the block ends (at 1 Hz, up to 4 s of wrong ZUPTs). */
+    const bn_zupt_cfg *c = &z->cfg;
+    bn_real ef = bn_dead(bn_v3_norm(f) - c->g_mps2, c->tol_f_mps2) / c->sf_mps2;
+    bn_real ew = bn_dead(bn_v3_norm(w) - c->we_rps, c->tol_w_rps) / c->sw_rps;
+    if (ef * ef + ew * ew > BN_R(49.0)) {
+      z->stationary = 0;
+      z->run = 0;
+    }
+  }
   if (++z->k < z->cfg.block_n) return 0;
   {
     const bn_zupt_cfg *c = &z->cfg;

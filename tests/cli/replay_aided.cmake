@@ -45,10 +45,14 @@ add_test(NAME cli.replay.aided_schedule
 set_tests_properties(cli.replay.aided_schedule PROPERTIES LABELS cli)
 
 # Smoothing and backward correction against the sample log's truth.  The
-# forward filter's horizontal error on this 1 Hz lab log is 2.5 m (the
-# turns start and stop within one sample, docs/filter.md); the smoother
-# must bring it under 0.3 m (measured 0.13 m) and the azimuth under 0.2 deg
-# (measured 0.12), the backward correction under 1 m (measured 0.81 m).
+# detector leaves "stationary" at the first turning sample, so the turns
+# (90 s each, about the IMU's centre) run without ZUPT, and the 1 Hz
+# mechanization's velocity error at each turn's start (about 1.4 cm/s, the
+# turns start and stop within one sample, data/README.md) integrates over
+# them: the smoother's worst east error is 0.83 m (at t = 916 s), bound
+# 1.2 m; its azimuth error 0.0013 deg, bound 0.05 deg (the ZUPT/ZARU taken
+# at the start of turns before the detector's immediate exit cost 0.12 deg).
+# The backward correction: 1 m and 1 deg, as measured below.
 bn_replay_expect(smooth_needs_filter 2 "--smooth needs the filter"
                  "${bn_sample_log}|${bn_start}|--smooth")
 bn_replay_expect(smooth_and_backward 2 "--smooth and --backward-correction are alternatives"
@@ -59,7 +63,7 @@ set(bn_truth_tols "t_s=0|lat_deg=1|lon_deg=1|h_m=0.05|up_m=0.05|ve_mps=0.05|vn_m
 foreach(mode smooth backward)
   if(mode STREQUAL "smooth")
     set(flag "--smooth")
-    set(tols "${bn_truth_tols}|east_m=0.3|north_m=0.3|azimuth_deg=0.2")
+    set(tols "${bn_truth_tols}|east_m=1.2|north_m=1.2|azimuth_deg=0.05")
   else()
     set(flag "--backward-correction")
     set(tols "${bn_truth_tols}|east_m=1.0|north_m=1.0|azimuth_deg=1.0")
