@@ -28,3 +28,6 @@ endfunction()
 bn_vib_test(fixed_noise "|--no-noise-adaptation" "1e9|1e9|1000")
 bn_vib_test(forward "" "710|140")
 bn_vib_test(smoothed "|--smooth" "140|140")
+
+add_executable(mc_nees ${CMAKE_CURRENT_LIST_DIR}/mc_nees.cpp)
+target_link_libraries(mc_nees PRIVATE bn_host)
