@@ -64,7 +64,7 @@ bool frontend::setup(const frontend_options &o, double rate_hz, std::string &err
   return true;
 }
 
-bool frontend::process(bn_sample &s, bool &fast_rotation, std::string &err)
+bool frontend::process(bn_sample &s, bool &fast_rotation, std::string &err, bool apply_lowpass)
 {
   fast_rotation = false;
   if (use_cal_) {
@@ -75,10 +75,12 @@ bool frontend::process(bn_sample &s, bool &fast_rotation, std::string &err)
     }
   }
   if (o_.lowpass_cutoff > 0) {
-    bn_status st = bn_lpf_imu_step(&lpf_, &s, &s);
-    if (st != BN_OK) {
-      err = "bn_lpf_imu_step refused the sample";
-      return false;
+    if (apply_lowpass) {
+      bn_status st = bn_lpf_imu_step(&lpf_, &s, &s);
+      if (st != BN_OK) {
+        err = "bn_lpf_imu_step refused the sample";
+        return false;
+      }
     }
     double r = std::sqrt(static_cast<double>(bn_v3_dot(s.dtheta_b, s.dtheta_b))) /
                static_cast<double>(s.dt_s);

@@ -37,7 +37,9 @@ class frontend {
   // calibrate and low-pass one sample in place; returns false (sample
   // untouched) if the core refuses it, with err naming the status.
   // fast_rotation is set when the low-passed rate exceeds the cut-off.
-  bool process(bn_sample &s, bool &fast_rotation, std::string &err);
+  bool process(bn_sample &s, bool &fast_rotation, std::string &err, bool apply_lowpass = true);
+  // the low-pass instance for the facade (bn_nav.lpf), NULL without --lowpass-cutoff
+  bn_lpf_imu *lowpass() { return o_.lowpass_cutoff > 0 ? &lpf_ : nullptr; }
 
   // alignment: feed processed samples; ready when align_seconds are in
   bool aligning() const { return o_.align_seconds > 0 && !aligned_; }

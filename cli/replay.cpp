@@ -428,9 +428,6 @@ int parse_options(int argc, char **argv, options &o)
     return usage_error("--attitude and --align-seconds exclude each other");
   if ((o.fe.flp_order > 0 || o.have_flp_mu) && o.fe.align_seconds <= 0)
     return usage_error("--flp-order and --flp-mu filter the alignment window: they need --align-seconds");
-  if (o.fe.lowpass_cutoff > 0 && o.zupt == "auto")
-    return usage_error("--lowpass-cutoff with --zupt auto: the stationary detector must see the "
-                       "unfiltered signal (use a --zupt FILE schedule with the low-pass)");
   if (o.hold_height && !o.height_aid.empty())
     return usage_error("--hold-height and --height-aid both fix the height: give one");
   if (o.smooth && !o.filter())
@@ -698,9 +695,12 @@ int cmd_replay(int argc, char **argv)
                                                           : EXIT_DATA;
   }
   long n_fast = 0;
+  // Before the navigation starts (the alignment window) the low-pass runs
+  // here; after it, inside bn_nav_step behind the stationary detector.
+  bool lowpass_in_nav = false;
   auto front_step = [&](ln200_record &r) -> bool {
     bool fast = false;
-    if (!fe.process(r.s, fast, err)) {
+    if (!fe.process(r.s, fast, err, !lowpass_in_nav)) {
       std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), r.line_no, err.c_str());
       return false;
     }
@@ -757,6 +757,8 @@ int cmd_replay(int argc, char **argv)
     close_in();
     return EXIT_USAGE;
   }
+  nav.lpf = fe.lowpass();  // the detector sees the unfiltered sample
+  lowpass_in_nav = true;
 
   const bool to_stdout = o.out.empty() || o.out == "-";
   const std::string part = to_stdout ? std::string() : o.out + ".part";

@@ -63,6 +63,7 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   n->zupt_rej_run = 0;
   n->vibrating = 0;
   n->vib_run = 0;
+  n->lpf = NULL;
   bn_v3_set(n->w_b_rps, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   return BN_OK;
 }
@@ -111,6 +112,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
       if (n->vib_run < 255) n->vib_run++;
     } else {
       n->vib_run = 0;
+  n->lpf = NULL;
     }
     vib = (n->vib_run >= n->cfg.vib_blocks) ? (uint8_t)1 : (uint8_t)0;
     if (!vib) ka = kg = BN_R(1.0);
@@ -125,6 +127,12 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
     bn_ekf_set_noise(&n->ekf, ka * ka, kg * kg, n->vibrating ? n->cfg.vib_bg_rw_rps_rts : BN_R(0.0));
   }
   if (n->vibrating) n->flags |= BN_NAV_VIBRATING;
+  /* the optional low-pass sits behind the detector: it would hide the
+   * vibration that must veto a ZUPT */
+  if (n->lpf) {
+    st = bn_lpf_imu_step(n->lpf, &s, &s);
+    if (st != BN_OK) return st;
+  }
   /* 3. interval sums with the state before the step; 4. mechanization */
   if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &n->mech.x, E, &s);
   st = bn_mech_step(&n->mech, &s);

@@ -5,6 +5,7 @@
  * bn_nav_step(&nav, &raw_sample), top to bottom (src/nav.c):
  *   1. bn_ekf_compensate   sensor compensation with the filter's estimates
  *   2. bn_zupt_step        stationary detector (compensated, unfiltered)
+ *      bn_lpf_imu_step     the optional vibration low-pass (n->lpf)
  *   3. bn_ekf_accumulate   interval sums for the next prediction
  *   4. bn_mech_step        strapdown mechanization
  *   5. every predict_n samples: bn_ekf_predict, then while stationary
@@ -19,6 +20,7 @@
 
 #include "bn_config.h"
 #include "bn_ekf.h"
+#include "bn_lpf.h"
 #include "bn_mech.h"
 #include "bn_zupt.h"
 
@@ -73,6 +75,10 @@ typedef struct {
   uint8_t zupt_rej_run;    /**< ZUPT epochs rejected in a row */
   uint8_t vibrating;       /**< vibration declared (vib_blocks noisy blocks in a row) */
   uint8_t vib_run;         /**< noisy detector blocks in a row */
+  /** optional vibration low-pass (thesis sec. 2.5.4), caller-owned, NULL by
+   *  default: applied after the detector, which must see the unfiltered
+   *  signal, and before the mechanization; set it after bn_nav_init */
+  bn_lpf_imu *lpf;
 } bn_nav;
 
 /** Defaults for an LN-200 at rate_hz: filter on, ZUPT + ZARU on, prediction

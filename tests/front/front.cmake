@@ -74,8 +74,25 @@ target_link_libraries(test_flp_tools PRIVATE bn_host)
 # bench_flp_thesis (tests/bench) uses the FLP helpers of bn_host; benchmarks
 # are defined after the area .cmake files, so the link is deferred.
 cmake_language(DEFER CALL target_link_libraries bench_flp_thesis PRIVATE bn_host)
-bn_replay_front_expect(lowpass_with_detector 2 "--lowpass-cutoff with --zupt auto: the stationary detector must see the unfiltered signal"
-  "${bn_front_dir}/six.log|${bn_rp_site}|--attitude|0,0,0|--lowpass-cutoff|0.02|--zupt|auto")
+# The low-pass runs inside bn_nav_step behind the stationary detector: on the
+# vibration test the detector's decisions (the stationary column) with
+# --lowpass-cutoff 0.02 are exactly those without it; only the navigation
+# sees the filtered samples.
+set(bn_lp_args "${PROJECT_SOURCE_DIR}/data/imu/vibration_test_ln200_1hz.log|--time-column|--rate|1|--lat|51.0794278|--lon|-114.132858|--height|1106.6|--attitude|0.3,-0.2,97.675|--zupt|auto|--height-aid|1106.6")
+add_test(NAME cli.replay_front.lowpass_behind_detector_ref
+         COMMAND $<TARGET_FILE:borenav_cli> replay ${PROJECT_SOURCE_DIR}/data/imu/vibration_test_ln200_1hz.log
+                 --time-column --rate 1 --lat 51.0794278 --lon -114.132858 --height 1106.6
+                 --attitude 0.3,-0.2,97.675 --zupt auto --height-aid 1106.6 -o ${bn_front_dir}/lp_ref.csv)
+set_tests_properties(cli.replay_front.lowpass_behind_detector_ref PROPERTIES LABELS cli
+                     FIXTURES_SETUP lp_ref)
+set(bn_lp_tols "t_s=0|lat_deg=1|lon_deg=1|h_m=1e9|east_m=1e9|north_m=1e9|up_m=1e9|ve_mps=1e9|vn_mps=1e9|vu_mps=1e9|pitch_deg=1e9|roll_deg=1e9|azimuth_deg=1e9|sigma_e_m=1e9|sigma_n_m=1e9|sigma_u_m=1e9|sigma_ve_mps=1e9|sigma_vn_mps=1e9|sigma_vu_mps=1e9|sigma_tilt_e_deg=1e9|sigma_tilt_n_deg=1e9|sigma_azimuth_deg=1e9|stationary=0|zupt_ratio=1e9|zaru_ratio=1e9|height_ratio=1e9")
+add_test(NAME cli.replay_front.lowpass_behind_detector
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:borenav_cli>" "-DCMP=$<TARGET_FILE:csv_compare>"
+                 "-DARGS=replay|${bn_lp_args}|--lowpass-cutoff|0.02" "-DOUT=${bn_front_dir}/lp.csv"
+                 "-DWANT=${bn_front_dir}/lp_ref.csv" "-DTOLS=${bn_lp_tols}"
+                 -P ${PROJECT_SOURCE_DIR}/tests/golden/scripts/replay_compare.cmake)
+set_tests_properties(cli.replay_front.lowpass_behind_detector PROPERTIES LABELS cli
+                     FIXTURES_REQUIRED lp_ref)
 
 # End to end, error-free: the first hold is +z up at azimuth 0.7 rad =
 # 40.1070457 deg, pitch = roll = 0.  Exact readings aligned over 290 s give
