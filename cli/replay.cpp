@@ -14,6 +14,7 @@
 #include "borenav/bn_mech.h"
 #include "borenav/bn_nav.h"
 #include "aiding.h"
+#include "imu_spec.h"
 #include "commands.h"
 #include "frontend.h"
 #include "ln200_log.h"
@@ -76,9 +77,10 @@ const char *const kHelp =
     "                      where it does not\n"
     "Aided navigation (the error-state Kalman filter, docs/filter.md); the filter\n"
     "runs when --zupt is not off or --height-aid is given:\n"
-    "  --imu ln200         the filter's noise model (IMU specification; default\n"
-    "                      ln200: ARW 0.07 deg/sqrt(h), VRW 0.07 m/s/sqrt(h),\n"
-    "                      gyro bias 1 deg/h, accel bias 300 ug)\n"
+    "  --imu ln200|FILE    the filter's noise model: the built-in ln200 (ARW 0.07\n"
+    "                      deg/sqrt(h), VRW 0.07 m/s/sqrt(h), gyro bias 1 deg/h,\n"
+    "                      accel bias 300 ug) or an IMU specification file, the\n"
+    "                      simulator's format (docs/formats.md)\n"
     "  --zupt auto|FILE|off  zero-velocity (and zero-rate) updates while the tool\n"
     "                      is stationary: auto = the detector decides from the\n"
     "                      IMU; FILE = a schedule CSV t_start_s,t_end_s of known\n"
@@ -299,12 +301,7 @@ int parse_options(int argc, char **argv, options &o)
       }
       o.have_att = ok;
     } else if (a == "--imu") {
-      ok = value(o.imu);
-      if (ok && o.imu != "ln200") {
-        err = "--imu: '" + o.imu + "': the valid values are ln200 (IMU specification files "
-              "come with the simulator's error model)";
-        ok = false;
-      }
+      ok = value(o.imu) && !o.imu.empty();
     } else if (a == "--zupt") {
       ok = value(o.zupt) && !o.zupt.empty();
     } else if (a == "--zupt-sigma") {
@@ -591,6 +588,38 @@ int cmd_replay(int argc, char **argv)
 
   bn_nav_cfg ncfg = bn_nav_cfg_default(static_cast<bn_real>(o.rate_hz));
   ncfg.mech = cfg;
+  {
+    // The filter's noise model from the IMU specification (the simulator's
+    // file format, docs/formats.md): white noise as given; each bias is one
+    // first-order Gauss-Markov state whose sigma covers the turn-on bias and
+    // the in-run instability together (root sum of squares) with the
+    // instability's correlation time (1 h when the spec has none).
+    imu_spec spec;
+    std::string ierr;
+    if (!imu_spec_load(o.imu, spec, ierr)) {
+      std::fprintf(stderr, "%s\n", ierr.c_str());
+      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+    }
+    imu_noise_si ns = imu_spec_noise_si(spec);
+    bn_ekf_cfg &e = ncfg.ekf;
+    for (int i = 0; i < 3; ++i) {
+      auto pos = [](double v, double dflt) { return v > 0.0 ? v : dflt; };
+      e.arw_rad_rts[i] = static_cast<bn_real>(pos(ns.arw_rad_rts[i], 1e-9));
+      e.vrw_mps_rts[i] = static_cast<bn_real>(pos(ns.vrw_mps_rts[i], 1e-9));
+      e.bg_sigma_rps[i] = static_cast<bn_real>(
+          pos(std::hypot(ns.bg_turn_on_rps[i], ns.bg_sigma_rps[i]), 1e-9));
+      e.ba_sigma_mps2[i] = static_cast<bn_real>(
+          pos(std::hypot(ns.ba_turn_on_mps2[i], ns.ba_sigma_mps2[i]), 1e-9));
+      e.bg_tau_s[i] = static_cast<bn_real>(pos(ns.bg_tau_s[i], 3600.0));
+      e.ba_tau_s[i] = static_cast<bn_real>(pos(ns.ba_tau_s[i], 3600.0));
+      if (ns.sg_sigma[i] > 0.0) e.sg_sigma[i] = static_cast<bn_real>(ns.sg_sigma[i]);
+      if (ns.sa_sigma[i] > 0.0) e.sa_sigma[i] = static_cast<bn_real>(ns.sa_sigma[i]);
+    }
+    // the detector's per-sample noise follows the same model
+    double dt = 1.0 / o.rate_hz;
+    ncfg.zupt.sf_mps2 = static_cast<bn_real>(std::fmax(ns.vrw_mps_rts[0], 1e-9) / std::sqrt(dt));
+    ncfg.zupt.sw_rps = static_cast<bn_real>(std::fmax(ns.arw_rad_rts[0], 1e-12) / std::sqrt(dt));
+  }
   ncfg.filter = o.filter() ? 1 : 0;
   ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;
   ncfg.zupt_sigma_mps = static_cast<bn_real>(o.zupt_sigma);

@@ -35,6 +35,8 @@ const char *kUsage =
     "  --preset NAME       a built-in scenario (--list-presets lists them)\n"
     "  --list-presets      print the preset names and exit\n"
     "  --print-scenario    print the scenario text of --preset NAME and exit\n"
+    "  --print-imu         print the IMU specification of --imu (as a file that\n"
+    "                      --imu FILE reads back) and exit\n"
     "  --imu MODEL         ideal (exact increments, the default), ln200 (the\n"
     "                      thesis's LN-200 error model) or an IMU specification\n"
     "                      file (docs/formats.md; docs/imu_model.md); a model\n"
@@ -124,7 +126,7 @@ int cmd_simulate(int argc, char **argv)
   std::string cond_path;
   unsigned long long seed = 1;
   double rate = 0, truth_rate = 0, depth_rate = 0;
-  bool time_col = false, print = false;
+  bool time_col = false, print = false, print_imu = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto val = [&](const char *opt) -> const char * {
@@ -144,6 +146,8 @@ int cmd_simulate(int argc, char **argv)
       return EXIT_OK;
     } else if (a == "--print-scenario") {
       print = true;
+    } else if (a == "--print-imu") {
+      print_imu = true;
     } else if (a == "--time-column") {
       time_col = true;
     } else if (a == "--preset" || a == "--imu" || a == "--seed" || a == "-o" || a == "--rate" ||
@@ -184,6 +188,16 @@ int cmd_simulate(int argc, char **argv)
       std::fprintf(stderr, "borenav simulate: more than one scenario given\n");
       return EXIT_USAGE;
     }
+  }
+  if (print_imu) {
+    imu_spec ps;
+    std::string serr;
+    if (!imu_spec_load(imu, ps, serr)) {
+      std::fprintf(stderr, "%s\n", serr.c_str());
+      return serr.find(":0: cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+    }
+    std::fputs(imu_spec_format(ps).c_str(), stdout);
+    return EXIT_OK;
   }
   if (scen_path.empty() == preset.empty()) {
     std::fprintf(stderr, "borenav simulate: give a scenario file or --preset NAME "

@@ -11,7 +11,10 @@ file(WRITE ${bn_aid_dir}/height_back.csv "t_s,h_m\n0,1106.6\n10,1106.6\n5,1106.6
 
 bn_replay_expect(aided_hold_and_aid 2 "--hold-height and --height-aid both fix the height"
                  "${bn_sample_log}|${bn_start}|--hold-height|--height-aid|1106.6")
-bn_replay_expect(aided_imu_unknown 2 "--imu: 'ln300': the valid values are ln200"
+file(WRITE ${bn_aid_dir}/bad.imu "# an IMU specification with a key the format does not have\nno_such_key = 1\n")
+bn_replay_expect(aided_imu_bad_key 1 "bad\\.imu:2: unknown key 'no_such_key'"
+                 "${bn_sample_log}|${bn_start}|--zupt|auto|--imu|${bn_aid_dir}/bad.imu")
+bn_replay_expect(aided_imu_unknown 3 "ln300:0: cannot open \\(not ideal, ln200 or a readable file\\)"
                  "${bn_sample_log}|${bn_start}|--zupt|auto|--imu|ln300")
 bn_replay_expect(aided_zupt_sigma 2 "--zupt-sigma: -1 is out of the valid range \\(0, 10\\] m/s"
                  "${bn_sample_log}|${bn_start}|--zupt|auto|--zupt-sigma|-1")
@@ -76,3 +79,10 @@ foreach(mode smooth backward)
                    -P ${PROJECT_SOURCE_DIR}/tests/golden/scripts/replay_compare.cmake)
   set_tests_properties(golden.replay_truth_${mode} PROPERTIES LABELS golden)
 endforeach()
+
+# --imu FILE: the built-in ln200 written out (simulate --print-imu) and read
+# back configures the filter exactly as --imu ln200 does: byte-identical rows.
+add_test(NAME cli.replay.aided_imu_file
+         COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DDIR=${bn_aid_dir}
+                 -DLOG=${bn_sample_log} -P ${CMAKE_CURRENT_LIST_DIR}/scripts/imu_file.cmake)
+set_tests_properties(cli.replay.aided_imu_file PROPERTIES LABELS cli)
