@@ -12,6 +12,7 @@ enum exit_code { EXIT_OK = 0, EXIT_DATA = 1, EXIT_USAGE = 2, EXIT_IO = 3, EXIT_N
 // one declaration per subcommand (main.cpp's table lists them)
 int cmd_replay(int argc, char **argv);  // replay.cpp: LN-200 log -> trajectory CSV
 int cmd_survey(int argc, char **argv);  // cli/survey.cpp
+int cmd_plot(int argc, char **argv);    // plot.cpp: tables -> SVG plots
 
 }  // namespace bn
 #endif

@@ -24,6 +24,7 @@ const command commands[] = {
   /* one line per subcommand, kept in this order */
   {"help", cmd_help, "list the commands"},
   {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
+  {"plot", bn::cmd_plot, "SVG plots: plan, section, angles, errors vs truth, Allan deviation"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
 };
 
