@@ -92,6 +92,9 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
     bn_ekf_accum z = {0};
     f->acc = z;
   }
+  for (i = 0; i < BN_EKF_NMAX; ++i) f->x_fed[i] = BN_R(0.0);
+  f->hook = NULL;
+  f->hook_ctx = NULL;
   f->n_predict = f->n_update = f->n_reject = 0;
   return BN_OK;
 }
@@ -197,6 +200,8 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
   bn_real T = a->T_s, Cm[3][3], Qv[3][3], Qa[3][3];
   bn_earth_local el;
   if (!(T > BN_R(0.0))) return BN_FLAGGED;
+  if (f->hook) f->hook(f->hook_ctx, f, BN_EKF_HOOK_BEFORE_PREDICT);
+  for (i = 0; i < BN_EKF_NMAX; ++i) f->x_fed[i] = BN_R(0.0);
   bn_earth_local_eval(E, x->lat_rad, x->h_m, x->v_l, &el);
 
   /* F T from the interval sums */
@@ -288,6 +293,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     f->acc = z;
   }
   f->n_predict++;
+  if (f->hook) f->hook(f->hook_ctx, f, BN_EKF_HOOK_AFTER_PREDICT);
   for (i = 0; i < n; ++i)
     if (!bn_isfinite(f->P[i][i])) return BN_E_STATE;
   return BN_OK;
@@ -430,6 +436,25 @@ bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
   return st;
 }
 
+bn_status bn_ekf_update_body_velocity_dir(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
+                                          bn_real v_meas_mps, bn_real sigma_mps, bn_ekf_innov *info)
+{
+  bn_real C[3][3], u_l[3], t[3], h[BN_EKF_NMAX];
+  int j;
+  bn_att_dcm(x, C);
+  bn_m3_mulv((const bn_real(*)[3])C, u_b, u_l);
+  bn_h_zero(h);
+  /* phi block: -(u_l)^T [v x] = (v x u_l)^T ... row vector r with
+   * r . phi = -u_l . (v x phi) = -phi . (u_l x v) => r = -(u_l x v) = v x u_l */
+  bn_v3_cross(x->v_l, u_l, t);
+  for (j = 0; j < 3; ++j) {
+    h[BN_EKF_VEL + j] = u_l[j];
+    h[BN_EKF_ATT + j] = t[j];
+  }
+  return bn_ekf_update(f, h, bn_v3_dot(u_l, x->v_l) - v_meas_mps, sigma_mps * sigma_mps,
+                       BN_R(0.0), info);
+}
+
 bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3], const bn_real sigma_m[3],
                                  unsigned mask, bn_ekf_innov info[3])
 {
@@ -468,7 +493,10 @@ void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
       f->s_g[i] -= f->x[BN_EKF_SG + i];
     }
   }
-  for (i = 0; i < BN_EKF_NMAX; ++i) f->x[i] = BN_R(0.0);
+  for (i = 0; i < BN_EKF_NMAX; ++i) {
+    f->x_fed[i] += f->x[i];
+    f->x[i] = BN_R(0.0);
+  }
 }
 
 unsigned bn_ekf_health(const bn_ekf *f, const bn_nav_state *x)

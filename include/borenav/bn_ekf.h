@@ -112,8 +112,19 @@ typedef struct {
   bn_real w_c_dt[3];    /**< sum of (2 w_ie + w_el) dt (rad) */
 } bn_ekf_accum;
 
+/** Phases of the prediction hook (bn_ekf.hook). */
+enum {
+  BN_EKF_HOOK_BEFORE_PREDICT = 0, /**< P is the epoch's final P_f(k); x_fed its corrections */
+  BN_EKF_HOOK_AFTER_PREDICT = 1   /**< P is P_p(k+1), Phi the transition k -> k+1 */
+};
+
+struct bn_ekf_s;
+/** Optional observer of each prediction, for a fixed-interval smoother on
+ *  the host (NULL on firmware).  Called twice per bn_ekf_predict. */
+typedef void (*bn_ekf_hook_fn)(void *ctx, const struct bn_ekf_s *f, int phase);
+
 /** The filter instance (caller-owned). */
-typedef struct {
+typedef struct bn_ekf_s {
   bn_ekf_cfg cfg;
   uint8_t n;                            /**< 15 or 21 */
   bn_real x[BN_EKF_NMAX];               /**< error state, reset by feedback */
@@ -127,6 +138,11 @@ typedef struct {
   bn_real b_g_rps[3];                   /**< gyro bias estimate (rad/s) */
   bn_real s_a[3];                       /**< accel scale-factor estimate (1) */
   bn_real s_g[3];                       /**< gyro scale-factor estimate (1) */
+  /** corrections fed back since the last prediction (sum of x at each
+   *  bn_ekf_feedback), for a smoother */
+  bn_real x_fed[BN_EKF_NMAX];
+  bn_ekf_hook_fn hook;                  /**< NULL, or the prediction observer */
+  void *hook_ctx;                       /**< its context */
   uint32_t n_predict, n_update, n_reject;
 } bn_ekf;
 
@@ -206,6 +222,16 @@ bn_status bn_ekf_update_height(bn_ekf *f, const bn_nav_state *x, double h_meas_m
 bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
                                       const bn_real v_b_meas_mps[3], const bn_real sigma_mps[3],
                                       unsigned mask, bn_ekf_innov info[3]);
+
+/**
+ * Velocity along one body direction u_b (unit): z = u_b . (C_est^T v_est)
+ * - v_meas, h_v = (C u_b)^T, h_phi = -(C u_b)^T [v x].  The along-hole speed
+ * from measured depth (u = the tool axis) and the borehole constraint (u
+ * across it) are instances.
+ */
+bn_status bn_ekf_update_body_velocity_dir(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
+                                          bn_real v_meas_mps, bn_real sigma_mps,
+                                          bn_ekf_innov *info);
 
 /** Position in the local ENU frame at the current point: z = dr measured as
  *  (est - meas) in metres E, N, U; mask as above. */
