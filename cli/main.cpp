@@ -9,6 +9,7 @@
 #include "borenav/bn_config.h"
 
 #include "commands.h"
+#include "help.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ struct command {
 
 const command commands[] = {
   /* one line per subcommand, kept in this order */
-  {"help", cmd_help, "list the commands"},
+  {"help", cmd_help, "borenav help TOPIC: a command's options, or a topic below"},
   {"replay", bn::cmd_replay, "free-inertial navigation of an LN-200 text log to a trajectory CSV"},
   {"plot", bn::cmd_plot, "SVG plots: plan, section, angles, errors vs truth, Allan deviation"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
@@ -34,13 +35,28 @@ void usage(FILE *f)
                "usage: borenav COMMAND [options]   (borenav COMMAND --help for its options)\n"
                "commands:\n");
   for (const command &c : commands) std::fprintf(f, "  %-10s %s\n", c.name, c.summary);
-  std::fprintf(f, "  --version  print the version\n");
+  std::fprintf(f, "  --version  print the version\n"
+                  "topics (borenav help TOPIC; also man borenav, docs/cli.md):\n");
+  bn::help_topics(f);
 }
 
-int cmd_help(int, char **)
+// `borenav help [TOPIC]`: a command's --help, a topic of help.h, or the list
+int cmd_help(int argc, char **argv)
 {
-  usage(stdout);
-  return 0;
+  if (argc < 2 || !std::strcmp(argv[1], "help")) {
+    usage(stdout);
+    return 0;
+  }
+  for (const command &c : commands)
+    if (!std::strcmp(argv[1], c.name)) {
+      char help_opt[] = "--help";
+      char *args[] = {argv[1], help_opt, nullptr};
+      return c.run(2, args);
+    }
+  if (bn::help_topic(argv[1], stdout)) return 0;
+  std::fprintf(stderr, "borenav help: no command or topic '%s'\n", argv[1]);
+  usage(stderr);
+  return bn::EXIT_USAGE;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "ln200_log.h"
 #include "local_frame.h"
 #include "postprocess.h"
+#include "progress.h"
 #include "table_io.h"
 
 namespace bn {
@@ -82,6 +83,8 @@ const char *const kHelp =
     "  -o FILE             write the CSV to FILE (default stdout).  FILE is\n"
     "                      written as FILE.part and renamed when the run\n"
     "                      succeeds, so a failed run leaves no partial FILE\n"
+    "  --quiet             no progress display (shown on stderr only when it is a\n"
+    "                      terminal: samples, rate, percent, elapsed)\n"
     "  -h, --help          this text\n"
     "Output: t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,\n"
     "pitch_deg,roll_deg,azimuth_deg: one header line, the initial state at the\n"
@@ -110,6 +113,7 @@ struct options {
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
   bool smooth = false, backward = false;
+  bool quiet = false;  // no progress display
   bool filter() const { return zupt != "off" || !height_aid.empty(); }
 };
 
@@ -259,6 +263,8 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.time_column);
     } else if (a == "--increments") {
       ok = flag(o.increments);
+    } else if (a == "--quiet") {
+      ok = flag(o.quiet);
     } else if (a == "-" || a[0] != '-') {
       if (!o.log.empty()) {
         err = "more than one LOG given ('" + o.log + "', '" + a + "')";
@@ -552,7 +558,9 @@ int cmd_replay(int argc, char **argv)
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
   long k = 0, n_rows = 1;
   const int kMaxGapWarnings = 5;
+  progress prog("borenav replay", in, "samples", o.quiet);
   while (got > 0) {
+    prog.tick(reader.samples());
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
       std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
@@ -597,6 +605,7 @@ int cmd_replay(int argc, char **argv)
     std::fprintf(stderr, "%s\n", err.c_str());
     return fail(EXIT_DATA);
   }
+  prog.finish(reader.samples());
   close_in();
 
   if (post) {
