@@ -15,6 +15,8 @@ set_target_properties(borenav_cli PROPERTIES OUTPUT_NAME borenav)
 target_link_libraries(borenav_cli PRIVATE bn_host)
 target_compile_options(borenav_cli PRIVATE ${BN_CXX_WARNINGS})
 install(TARGETS borenav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# the manual page (docs/borenav.1): man borenav after installing
+install(FILES ${PROJECT_SOURCE_DIR}/docs/borenav.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # `cmake --workflow --preset demo` builds this target: the README's main job.
 # It replays the bundled sample log (data/README.md) with the height held and

@@ -65,3 +65,9 @@ if(BN_BASH)
                    ${PROJECT_SOURCE_DIR} ${bn_h}/pipes)
   set_tests_properties(cli.habits.parallel cli.habits.pipes PROPERTIES LABELS cli)
 endif()
+
+# the manual page names every subcommand and help topic
+add_test(NAME cli.habits.man_page
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli> -DMAN=${PROJECT_SOURCE_DIR}/docs/borenav.1
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/man_page.cmake)
+set_tests_properties(cli.habits.man_page PROPERTIES LABELS cli)
