@@ -302,12 +302,19 @@ void cov_ellipse(double sxx, double sxy, double syy, double &a, double &b, doubl
 }
 
 // Horizontal covariance (east, north) of row i, when the table has one:
-// sigma_e_m, sigma_n_m (+ corr_en) or ellipse_major_m, ellipse_minor_m,
-// ellipse_azi_deg (azimuth of the major axis from north, clockwise).
+// ellipse_major_m, ellipse_minor_m, ellipse_azi_deg (azimuth of the major
+// axis from north, clockwise), else sigma_e_m, sigma_n_m (a trajectory) or
+// sigma_east_m, sigma_north_m (a survey listing), with corr_en (the
+// correlation coefficient) when present, else uncorrelated.
 bool horiz_cov(const input &in, std::size_t i, double &see, double &sen, double &snn)
 {
   const auto &r = in.t.rows[i];
-  const int ce = in.t.col("sigma_e_m"), cn = in.t.col("sigma_n_m"), cr = in.t.col("corr_en");
+  int ce = in.t.col("sigma_e_m"), cn = in.t.col("sigma_n_m");
+  if (ce < 0 || cn < 0) {  // a survey listing's names
+    ce = in.t.col("sigma_east_m");
+    cn = in.t.col("sigma_north_m");
+  }
+  const int cr = in.t.col("corr_en");
   const int ca = in.t.col("ellipse_major_m"), cb = in.t.col("ellipse_minor_m"),
             cz = in.t.col("ellipse_azi_deg");
   if (ca >= 0 && cb >= 0 && cz >= 0) {
@@ -408,9 +415,9 @@ svg::panel position_panel(bool plan, const std::vector<input> &ins, const input 
       }
     }
     const bool is_listing = !in.trajectory();
-    if (is_listing) {  // stations as markers
+    if (is_listing && in.t.rows.size() <= 60) {  // stations as markers, when few
       s.st.marker = 'o';
-      s.st.marker_size = 2.2;
+      s.st.marker_size = 2.5;
     }
     // the start point
     svg::series st;
@@ -558,10 +565,13 @@ std::vector<svg::panel> angle_panels(const std::vector<input> &ins, const input 
     const std::vector<double> x = in.col(xc.c_str());
     std::vector<double> pi = in.col("pitch_deg"), ro = in.col("roll_deg"), az = in.col("azimuth_deg"),
                         inc = in.col("inc_deg"), bz = in.col("azi_deg"), gt = in.col("gtf_deg"),
-                        sz = in.col("sigma_azimuth_deg");
-    svg::band b;
+                        sz = in.col("sigma_azimuth_deg"), si = in.col("sigma_inc_deg"),
+                        sa = in.col("sigma_azi_deg");
+    svg::band b, bi, ba;
     b.label = is_truth ? "" : in.label + " +-1 sigma";
     b.color = s[0].st.color;
+    bi.label = ba.label = b.label;
+    bi.color = ba.color = b.color;
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (att) {
         s[0].x.push_back(x[i]);
@@ -586,11 +596,28 @@ std::vector<svg::panel> angle_panels(const std::vector<input> &ins, const input 
       s[3].x.push_back(x[i]);
       s[3].y.push_back(I);
       push_wrapped(s[4], x[i], A);
+      if (drl && !si.empty()) {
+        bi.x.push_back(x[i]);
+        bi.lo.push_back(I - si[i]);
+        bi.hi.push_back(I + si[i]);
+      }
+      if (drl && !sa.empty()) {  // broken where the azimuth wraps
+        if (!ba.x.empty() && std::fabs(A - 0.5 * (ba.lo.back() + ba.hi.back())) > 180) {
+          ba.x.push_back(x[i]);
+          ba.lo.push_back(NAN);
+          ba.hi.push_back(NAN);
+        }
+        ba.x.push_back(x[i]);
+        ba.lo.push_back(A - sa[i]);
+        ba.hi.push_back(A + sa[i]);
+      }
       if (att || !gt.empty()) push_wrapped(s[5], x[i], G);
     }
     for (int k = 0; k < 6; ++k)
       if (!s[k].x.empty()) p[static_cast<std::size_t>(k)].lines.push_back(s[k]);
     if (!b.x.empty()) p[2].bands.push_back(b);
+    if (!bi.x.empty()) p[3].bands.push_back(bi);
+    if (!ba.x.empty()) p[4].bands.push_back(ba);
   }
   return p;
 }

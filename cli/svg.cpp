@@ -250,12 +250,15 @@ void render_panel(std::string &s, const panel &p, double cx, double cy, double c
       any = true;
     }
   for (const ellipse &e : p.ellipses) {
-    const double r = std::max(std::fabs(e.a), std::fabs(e.b));
-    if (!std::isfinite(e.cx) || !std::isfinite(e.cy) || !std::isfinite(r)) continue;
-    rx.add(e.cx - r, p.x.log);
-    rx.add(e.cx + r, p.x.log);
-    ry.add(e.cy - r, p.y.log);
-    ry.add(e.cy + r, p.y.log);
+    // the bounding box of the rotated ellipse
+    const double c = std::cos(e.angle_rad), sn = std::sin(e.angle_rad);
+    const double hx = std::sqrt(e.a * e.a * c * c + e.b * e.b * sn * sn);
+    const double hy = std::sqrt(e.a * e.a * sn * sn + e.b * e.b * c * c);
+    if (!std::isfinite(e.cx) || !std::isfinite(e.cy) || !std::isfinite(hx + hy)) continue;
+    rx.add(e.cx - hx, p.x.log);
+    rx.add(e.cx + hx, p.x.log);
+    ry.add(e.cy - hy, p.y.log);
+    ry.add(e.cy + hy, p.y.log);
     any = true;
   }
   finish_range(rx, p.x, p.equal_aspect);
@@ -449,7 +452,7 @@ void render_panel(std::string &s, const panel &p, double cx, double cy, double c
   if (!ents.empty()) {
     std::size_t maxc = 0;
     for (const entry &e : ents) maxc = std::max(maxc, e.label.size());
-    const double lw = 40 + 6.6 * static_cast<double>(maxc), lh = 8 + 17.0 * ents.size();
+    const double lw = 46 + 7.2 * static_cast<double>(maxc), lh = 8 + 17.0 * ents.size();
     // the corner whose box covers the fewest data points: top right, top
     // left, bottom right, bottom left
     double best_x = x0 + w - lw - 6, best_y = y0 + 6;

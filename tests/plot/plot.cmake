@@ -53,7 +53,7 @@ function(bn_plot_render name window args)
                    -P ${CMAKE_CURRENT_LIST_DIR}/scripts/render.cmake)
   set_tests_properties(cli.plot.render.${name} PROPERTIES LABELS "cli;plot"
                        FIXTURES_REQUIRED plot_inputs TIMEOUT 180
-                       SKIP_REGULAR_EXPRESSION "SKIP: chromium not found")
+                       SKIP_REGULAR_EXPRESSION "SKIP: (chromium not found|png_ink was not built)")
 endfunction()
 set(z ${bn_plot_dir}/zupt.csv)
 set(f ${bn_plot_dir}/free.csv)
@@ -101,3 +101,9 @@ add_test(NAME cli.plot.stdin_stdout
                  -DSTDIN=${truth} -DWANT_RC=0 "-DOUT_RE=^<\\?xml|vertical section|</svg>"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/scripts/expect.cmake)
 set_tests_properties(cli.plot.stdin_stdout PROPERTIES LABELS "cli;plot")
+
+# the README's picture is what its documented command makes
+add_test(NAME cli.plot.readme_picture
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli> -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${bn_plot_dir}/readme -P ${CMAKE_CURRENT_LIST_DIR}/scripts/readme_picture.cmake)
+set_tests_properties(cli.plot.readme_picture PROPERTIES LABELS "cli;plot")

@@ -25,8 +25,12 @@ grep -q "borenav replay: 1500 samples, [0-9.]* [kM ]*samples/s, 0:[0-9][0-9] ela
 ! grep -q "%" prog.txt
 # stdout carries data only: the summary and warnings are on stderr
 head -c 4 piped.csv | grep -q '^t_s,'
-if "$borenav" help simulate > /dev/null 2>&1; then
-  # simulate | replay -, once `borenav simulate` exists (the issue's example)
-  "$borenav" help simulate | head -n 3
-fi
-echo "pipes: replay - | plot -, survey --plan - | plot -: same bytes as through files"
+# the issue's example: simulate | replay - (| plot -), against the same through files
+wstart=(--rate 1 --lat 51.0794278 --lon -114.132858 --height 1106.6 --attitude 0,0,60)
+"$borenav" simulate --preset well | "$borenav" replay - "${wstart[@]}" | "$borenav" plot - --kind well \
+  --vs-azimuth 60 --labels INS > well_piped.svg
+"$borenav" simulate --preset well -o well.log
+"$borenav" replay well.log "${wstart[@]}" -o well.csv 2> /dev/null
+"$borenav" plot well.csv --kind well --vs-azimuth 60 --labels INS -o well_files.svg
+cmp well_piped.svg well_files.svg
+echo "pipes: simulate | replay - | plot -, replay - | plot -, survey --plan - | plot -: same bytes as through files"

@@ -2,7 +2,8 @@
 # is a complete SVG document, renders it to PNG in headless Chromium and
 # checks the PNG is not blank (png_ink: enough ink, and coloured pixels, i.e.
 # data and not only axes).  Without chromium it prints "SKIP: chromium ..."
-# (the test's SKIP_REGULAR_EXPRESSION) after checking the SVG.
+# (the test's SKIP_REGULAR_EXPRESSION) after checking the SVG; likewise
+# "SKIP: png_ink was not built" without zlib.
 # (In scripts/ so that tests/CMakeLists.txt, which includes tests/*/*.cmake, does not.)
 #   cmake -DCMD=borenav -DARGS="plot|a.csv|..." -DSVG=out.svg -DPNG=out.png
 #         -DINK=png_ink -DWINDOW=W,H [-DMIN_COLOUR=F] -P render.cmake
@@ -22,6 +23,10 @@ if(doc MATCHES "[\"=, ](nan|inf|-nan|-inf)[\", ]")
 endif()
 message(STATUS "${SVG}: ${n} bytes")
 
+if(NOT INK)
+  message(STATUS "SKIP: png_ink was not built (zlib not found; Debian zlib1g-dev): the SVG was made but not rendered")
+  return()
+endif()
 find_program(CHROMIUM NAMES chromium chromium-browser)
 if(NOT CHROMIUM)
   message(STATUS "SKIP: chromium not found (Debian package chromium; .ci/run installs it): the SVG was made but not rendered")
