@@ -723,6 +723,8 @@ std::vector<svg::panel> error_panels(const std::vector<input> &ins, const input 
       if (!b[k].x.empty()) p[static_cast<std::size_t>(k)].bands.push_back(b[k]);
     }
   }
+  // every panel has the same entries: one legend, in the first
+  for (std::size_t k = 1; k < p.size(); ++k) p[k].legend = false;
   return p;
 }
 

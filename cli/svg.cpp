@@ -306,7 +306,14 @@ void render_panel(std::string &s, const panel &p, double cx, double cy, double c
         for (double k = std::ceil(sc.d0 / step - 1e-9); k * step <= sc.d1 * (1 + 1e-12) + 1e-12; k += 1)
           t.push_back(k * step == 0 ? 0.0 : k * step);
       } else {
-        t = nice_ticks(sc.d0, sc.d1, target, step);
+        // at least three labelled ticks: a finer step when the span falls
+        // just short of the nice step's multiples
+        int tg = target;
+        t = nice_ticks(sc.d0, sc.d1, tg, step);
+        while (t.size() < 3 && tg < 64) {
+          tg *= 2;
+          t = nice_ticks(sc.d0, sc.d1, tg, step);
+        }
       }
       major.assign(t.size(), true);
     }
@@ -449,7 +456,7 @@ void render_panel(std::string &s, const panel &p, double cx, double cy, double c
     if (!b.label.empty()) ents.push_back({b.label, 1, nullptr, b.color});
   if (!p.ellipse_label.empty() && !p.ellipses.empty())
     ents.push_back({p.ellipse_label, 2, nullptr, p.ellipses.front().color});
-  if (!ents.empty()) {
+  if (!ents.empty() && p.legend) {
     std::size_t maxc = 0;
     for (const entry &e : ents) maxc = std::max(maxc, e.label.size());
     const double lw = 46 + 7.2 * static_cast<double>(maxc), lh = 8 + 17.0 * ents.size();

@@ -83,7 +83,8 @@ struct panel {
   std::vector<band> bands;    // drawn below the lines
   std::vector<ellipse> ellipses;
   std::string ellipse_label;  // legend entry of the ellipses (empty: none)
-  std::string note;           // small text under the title (e.g. "ellipses x 100")
+  std::string note;           // small text in the lower left (e.g. "ellipses drawn 100 x 1-sigma")
+  bool legend = true;         // false: no legend (another panel has the same one)
 };
 
 struct figure {
