@@ -15,6 +15,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include "commands.h"
+#include "plot_math.h"
 #include "svg.h"
 #include "table_io.h"
 
@@ -291,16 +292,6 @@ std::vector<std::size_t> stations(std::size_t rows, long n)
   return v;
 }
 
-// semi-axes and direction (rad from +x toward +y) of the 1-sigma ellipse of a
-// 2x2 covariance [sxx sxy; sxy syy]
-void cov_ellipse(double sxx, double sxy, double syy, double &a, double &b, double &ang)
-{
-  const double m = 0.5 * (sxx + syy), d = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
-  a = std::sqrt(std::max(0.0, m + d));
-  b = std::sqrt(std::max(0.0, m - d));
-  ang = 0.5 * std::atan2(2 * sxy, sxx - syy);
-}
-
 // Horizontal covariance (east, north) of row i, when the table has one:
 // ellipse_major_m, ellipse_minor_m, ellipse_azi_deg (azimuth of the major
 // axis from north, clockwise), else sigma_e_m, sigma_n_m (a trajectory) or
@@ -470,50 +461,6 @@ svg::panel position_panel(bool plan, const std::vector<input> &ins, const input 
   return p;
 }
 
-// body-to-local DCM of conventions.md from pitch, roll, azimuth (rad)
-void euler_dcm(double th, double ph, double ps, double R[3][3])
-{
-  const double cth = std::cos(th), sth = std::sin(th), cph = std::cos(ph), sph = std::sin(ph),
-               cps = std::cos(ps), sps = std::sin(ps);
-  R[0][0] = cps * cph + sps * sth * sph;
-  R[0][1] = sps * cth;
-  R[0][2] = cps * sph - sps * sth * cph;
-  R[1][0] = -sps * cph + cps * sth * sph;
-  R[1][1] = cps * cth;
-  R[1][2] = -sps * sph - cps * sth * cph;
-  R[2][0] = -cth * sph;
-  R[2][1] = sth;
-  R[2][2] = cth * cph;
-}
-
-// drilling angles (deg) for the default mounting a_b = -z, r_b = +y
-// (conventions.md "Drilling angles"); NaN azimuth and toolface within 0.1 deg
-// of vertical, where they are undefined.
-void drilling(double pitch, double roll, double azi, double &inc, double &bazi, double &gtf)
-{
-  double R[3][3];
-  euler_dcm(pitch * D2R, roll * D2R, azi * D2R, R);
-  const double t[3] = {-R[0][2], -R[1][2], -R[2][2]};
-  const double r[3] = {R[0][1], R[1][1], R[2][1]};
-  inc = std::acos(std::max(-1.0, std::min(1.0, -t[2]))) * R2D;
-  if (inc < 0.1 || inc > 179.9) {
-    bazi = gtf = NAN;
-    return;
-  }
-  bazi = std::atan2(t[0], t[1]) * R2D;
-  if (bazi < 0) bazi += 360;
-  // high side: Up minus its component along t, normalised
-  double hs[3] = {-t[2] * t[0], -t[2] * t[1], 1 - t[2] * t[2]};
-  const double hn = std::sqrt(hs[0] * hs[0] + hs[1] * hs[1] + hs[2] * hs[2]);
-  for (double &c : hs) c /= hn;
-  const double hxr[3] = {hs[1] * r[2] - hs[2] * r[1], hs[2] * r[0] - hs[0] * r[2],
-                         hs[0] * r[1] - hs[1] * r[0]};
-  gtf = std::atan2(t[0] * hxr[0] + t[1] * hxr[1] + t[2] * hxr[2],
-                   hs[0] * r[0] + hs[1] * r[1] + hs[2] * r[2]) *
-        R2D;
-  if (gtf < 0) gtf += 360;
-}
-
 // a series of angles in [0, 360) broken (NaN) where it wraps
 void push_wrapped(svg::series &s, double x, double y)
 {
@@ -591,7 +538,7 @@ std::vector<svg::panel> angle_panels(const std::vector<input> &ins, const input 
         A = std::fmod(std::fmod(bz[i], 360.0) + 360.0, 360.0);
         if (!gt.empty()) G = gt[i];
       } else {
-        drilling(pi[i], ro[i], az[i], I, A, G);
+        drilling_angles(pi[i], ro[i], az[i], I, A, G);
       }
       s[3].x.push_back(x[i]);
       s[3].y.push_back(I);
@@ -686,21 +633,9 @@ std::vector<svg::panel> error_panels(const std::vector<input> &ins, const input 
       lc.Reset(at(q, tl), at(q, tn), at(q, th));
       double e, n, u;
       lc.Forward(at(r, cl), at(r, cn), at(r, ch), e, n, u);
-      // attitude error: C_est = (I + [phi x]) C_true, phi in ENU; the
-      // azimuth (clockwise about -Up) error is -phi_U
-      double Ce[3][3], Ct[3][3], E[3][3];
-      euler_dcm(at(r, cp) * D2R, at(r, cr) * D2R, at(r, ca) * D2R, Ce);
-      euler_dcm(at(q, tp) * D2R, at(q, tr) * D2R, at(q, ta) * D2R, Ct);
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) {
-          E[a][c] = 0;
-          for (int m = 0; m < 3; ++m) E[a][c] += Ce[a][m] * Ct[c][m];
-        }
-      const double phi_e = 0.5 * (E[2][1] - E[1][2]), phi_n = 0.5 * (E[0][2] - E[2][0]),
-                   phi_u = 0.5 * (E[1][0] - E[0][1]);
-      const double err[6] = {e, n, u, std::asin(std::max(-1.0, std::min(1.0, phi_e))) * R2D,
-                             std::asin(std::max(-1.0, std::min(1.0, phi_n))) * R2D,
-                             -std::asin(std::max(-1.0, std::min(1.0, phi_u))) * R2D};
+      double att[3];
+      attitude_error(at(r, cp), at(r, cr), at(r, ca), at(q, tp), at(q, tr), at(q, ta), att);
+      const double err[6] = {e, n, u, att[0], att[1], att[2]};
       for (int k = 0; k < 6; ++k) {
         s[k].x.push_back(t);
         s[k].y.push_back(err[k]);

@@ -1,5 +1,7 @@
 # Tests of `borenav plot` and the SVG library (labels cli and plot).
 #  - test_svg (unit): ticks, labels, escaping, equal aspect, reversed axes.
+#  - test_plot_math (unit): attitude DCM, drilling angles, attitude error,
+#    covariance ellipses against independent oracles.
 #  - cli.plot.render.*: each kind of plot made from real borenav output (a
 #    filtered and a free-inertial replay of the sample log, its truth, the
 #    ISCWSA survey listings, an Allan table fixture), rendered to PNG by
@@ -9,6 +11,7 @@
 #  - cli.plot.*: bad input and usage: file:line messages, exit codes, no
 #    output left behind.
 target_link_libraries(test_svg PRIVATE bn_host)
+target_link_libraries(test_plot_math PRIVATE bn_host)
 
 find_package(ZLIB)
 set(bn_plot_dir ${CMAKE_CURRENT_BINARY_DIR}/cli_plot)
