@@ -68,6 +68,10 @@ bn_plot_render(angles 1000,900 "${z}|${f}|--truth|${truth}|--kind|angles")
 bn_plot_render(angles_md 1000,600 "${bn_plot_dir}/iscwsa_1.csv|--kind|angles|--x|md_m")
 bn_plot_render(errors 1000,900 "${z}|${f}|--truth|${truth}|--kind|errors|--title|sample log: errors against the truth")
 bn_plot_render(allan 1100,520 "${bn_plot_src}/allan_fixture.csv")
+# a listing with replay --survey-out's ellipse and sigma columns (synthetic)
+bn_plot_render(listing_ellipses 1200,560
+  "${bn_plot_src}/listing_ellipses.csv|--kind|well|--vs-azimuth|45|--ellipse-scale|10")
+bn_plot_render(listing_angles 1000,600 "${bn_plot_src}/listing_ellipses.csv|--kind|angles")
 
 # bad input and usage
 set(d ${bn_plot_dir})
