@@ -58,8 +58,9 @@ const char *const kHelp =
     "  --ellipse-scale K  draw ellipses K times the 1-sigma size (default 1; the\n"
     "                     plot says so when K != 1)\n"
     "  --title TEXT       the figure's title\n"
-    "  --size WxH         the figure size in px (default 900x600; well 1200x560;\n"
-    "                     angles 1000x900)\n"
+    "  --size WxH         the figure size in px (default: plan, section 900x640;\n"
+    "                     well 1200x560; angles, errors 1000x900 (1000x600 with\n"
+    "                     two panels); allan 1100x520 (700x520 with one panel))\n"
     "  -h, --help         this text\n"
     "Drilling angles are computed from pitch, roll and azimuth for the default\n"
     "mounting (tool axis a_b = -z, toolface reference r_b = +y; conventions.md)\n"
@@ -72,6 +73,7 @@ struct options {
   std::vector<std::string> labels;
   double vs_az_deg = 0, ellipse_scale = 1;
   long ellipses = 10;
+  bool have_ellipses = false;  // --ellipses given (else a listing shows every station's)
   double width = 0, height = 0;
 };
 
@@ -171,6 +173,7 @@ int parse_options(int argc, char **argv, options &o)
       if (!num(v, n) || n < 0 || n > 10000 || n != std::floor(n))
         return usage_error("--ellipses: '" + v + "' is not a whole number in [0, 10000]");
       o.ellipses = static_cast<long>(n);
+      o.have_ellipses = true;
     } else if (a == "--ellipse-scale") {
       if (!num(v, o.ellipse_scale) || !(o.ellipse_scale > 0) || o.ellipse_scale > 1e6)
         return usage_error("--ellipse-scale: '" + v + "' is not a number in (0, 1e6]");
@@ -421,7 +424,7 @@ svg::panel position_panel(bool plan, const std::vector<input> &ins, const input 
     p.lines.push_back(s);
     p.lines.push_back(st);
     if (is_truth) continue;
-    const long nmax = is_listing && o.ellipses == 10 ? -1 : o.ellipses;
+    const long nmax = is_listing && !o.have_ellipses ? -1 : o.ellipses;
     for (std::size_t i : stations(in.t.rows.size(), nmax)) {
       double see, sen, snn;
       if (!horiz_cov(in, i, see, sen, snn)) break;
