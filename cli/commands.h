@@ -14,6 +14,7 @@ int cmd_replay(int argc, char **argv);  // replay.cpp: LN-200 log -> trajectory 
 int cmd_survey(int argc, char **argv);  // cli/survey.cpp
 int cmd_plot(int argc, char **argv);    // plot.cpp: tables -> SVG plots
 int cmd_simulate(int argc, char **argv);  // simulate.cpp
+int cmd_allan(int argc, char **argv);   // cli/allan.cpp
 
 }  // namespace bn
 #endif

@@ -28,6 +28,7 @@ const command commands[] = {
   {"plot", bn::cmd_plot, "SVG plots: plan, section, angles, errors vs truth, Allan deviation"},
   {"survey", bn::cmd_survey, "minimum-curvature survey listing of a well plan (--plan PLAN.csv)"},
   {"simulate", bn::cmd_simulate, "simulate an error-free IMU log, its truth and depth log"},
+  {"allan", bn::cmd_allan, "Allan deviation of a static log: ARW/VRW, bias instability, RRW, SVG plot"},
 };
 
 void usage(FILE *f)
