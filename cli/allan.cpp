@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "ln200_log.h"
+#include "svg.h"
 #include "table_io.h"
 
 namespace bn {
@@ -123,92 +124,38 @@ const double kG0 = 9.80665;
 const char *kChan[6] = {"wx", "wy", "wz", "fx", "fy", "fz"};
 
 // The SVG plot: two log-log panels (gyros in deg/h, accelerometers in ug)
-// with decade ticks and grid, a legend, axis titles with units.
+// with decade ticks and grid, a legend, axis titles with units; drawn by
+// the plotting library (cli/svg.h, docs/cli.md "SVG conventions"), which
+// also escapes the title.
 std::string svg_plot(const std::vector<std::vector<allan_point>> &curves, const std::string &title)
 {
-  const char *colors[3] = {"#d62728", "#2ca02c", "#1f77b4"};
-  const double W = 1000, H = 460, pw = 400, ph = 320, top = 60;
-  const double left[2] = {90, 590};
-  std::string s;
-  char b[512];
-  std::snprintf(b, sizeof b,
-                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
-                "viewBox=\"0 0 %g %g\" font-family=\"sans-serif\" font-size=\"12\">\n"
-                "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
-                W, H, W, H);
-  s += b;
-  std::string t = title;
-  for (char &ch : t)
-    if (ch == '<' || ch == '>' || ch == '&') ch = '_';
-  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-                "Overlapping Allan deviation: %s</text>\n", W / 2, t.c_str());
-  s += b;
+  svg::figure fig;
+  fig.width = 1100;
+  fig.height = 520;
+  fig.cols = 2;
+  fig.title = "Overlapping Allan deviation: " + title;
   for (int panel = 0; panel < 2; ++panel) {
     const double scale = panel == 0 ? kRadToDeg * 3600.0 : 1e6 / kG0;  // deg/h | ug
-    double tmin = HUGE_VAL, tmax = 0, amin = HUGE_VAL, amax = 0;
-    for (int ch = 3 * panel; ch < 3 * panel + 3; ++ch)
-      for (const allan_point &p : curves[static_cast<std::size_t>(ch)]) {
-        const double a = p.adev * scale;
-        if (!(a > 0)) continue;
-        tmin = std::min(tmin, p.tau_s);
-        tmax = std::max(tmax, p.tau_s);
-        amin = std::min(amin, a);
-        amax = std::max(amax, a);
-      }
-    const double x0 = left[panel], y0 = top;
-    std::snprintf(b, sizeof b,
-                  "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
-                  "stroke=\"black\"/>\n", x0, y0, pw, ph);
-    s += b;
-    const char *ylab = panel == 0 ? "Allan deviation (deg/h)" : "Allan deviation (ug)";
-    std::snprintf(b, sizeof b,
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">averaging time tau (s)</text>\n"
-                  "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\" transform=\"rotate(-90 %g %g)\">"
-                  "%s</text>\n",
-                  x0 + pw / 2, y0 + ph + 40, x0 - 60, y0 + ph / 2, x0 - 60, y0 + ph / 2, ylab);
-    s += b;
-    if (!(tmax > 0) || !(amax > 0)) continue;
-    const double lx0 = std::floor(std::log10(tmin)), lx1 = std::max(lx0 + 1, std::ceil(std::log10(tmax)));
-    const double ly0 = std::floor(std::log10(amin)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(amax)));
-    auto X = [&](double tau) { return x0 + (std::log10(tau) - lx0) / (lx1 - lx0) * pw; };
-    auto Y = [&](double a) { return y0 + ph - (std::log10(a) - ly0) / (ly1 - ly0) * ph; };
-    for (double e = lx0; e <= lx1 + 0.5; e += 1) {
-      const double x = X(std::pow(10.0, e));
-      std::snprintf(b, sizeof b,
-                    "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/>\n"
-                    "<text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">1e%d</text>\n",
-                    x, y0, x, y0 + ph, x, y0 + ph + 18, static_cast<int>(e));
-      s += b;
-    }
-    for (double e = ly0; e <= ly1 + 0.5; e += 1) {
-      const double y = Y(std::pow(10.0, e));
-      std::snprintf(b, sizeof b,
-                    "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/>\n"
-                    "<text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
-                    x0, y, x0 + pw, y, x0 - 6, y + 4, static_cast<int>(e));
-      s += b;
-    }
+    svg::panel p;
+    p.title = panel == 0 ? "gyros" : "accelerometers";
+    p.x.log = p.y.log = true;
+    p.x.label = "averaging time tau (s)";
+    p.y.label = panel == 0 ? "Allan deviation (deg/h)" : "Allan deviation (ug)";
     for (int k = 0; k < 3; ++k) {
-      const auto &cv = curves[static_cast<std::size_t>(3 * panel + k)];
-      std::string pts;
-      for (const allan_point &p : cv) {
-        const double a = p.adev * scale;
-        if (!(a > 0)) continue;
-        std::snprintf(b, sizeof b, "%.1f,%.1f ", X(p.tau_s), Y(a));
-        pts += b;
+      svg::series s;
+      s.label = kChan[3 * panel + k];
+      s.st.color = svg::palette(k);
+      s.st.marker = 'o';
+      s.st.marker_size = 2;
+      for (const allan_point &a : curves[static_cast<std::size_t>(3 * panel + k)]) {
+        s.x.push_back(a.tau_s);
+        s.y.push_back(a.adev * scale);  // not > 0: skipped by the log axis
       }
-      std::snprintf(b, sizeof b,
-                    "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" points=\"%s\"/>\n"
-                    "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" stroke-width=\"2\"/>\n"
-                    "<text x=\"%g\" y=\"%g\">%s</text>\n",
-                    colors[k], pts.c_str(), x0 + pw - 70, y0 + 16 + 16.0 * k, x0 + pw - 50,
-                    y0 + 16 + 16.0 * k, colors[k], x0 + pw - 44, y0 + 20 + 16.0 * k,
-                    kChan[3 * panel + k]);
-      s += b;
+      p.lines.push_back(s);
     }
+    fig.panels.push_back(p);
   }
-  s += "</svg>\n";
-  return s;
+  return fig.render();
 }
 
 void usage(std::FILE *f)
@@ -355,7 +302,7 @@ int cmd_allan(int argc, char **argv)
       std::fprintf(stderr, "%s:0: cannot write: %s\n", out_svg.c_str(), std::strerror(errno));
       return EXIT_IO;
     }
-    const std::string svg = svg_plot(curves, log);
+    const std::string svg = svg_plot(curves, log == "-" ? std::string("stdin") : log);
     std::fwrite(svg.data(), 1, svg.size(), o);
     if (std::fclose(o) != 0) {
       std::fprintf(stderr, "%s:0: write failed\n", out_svg.c_str());

@@ -33,7 +33,7 @@ set_tests_properties(cli.allan.table_written PROPERTIES LABELS cli DEPENDS cli.a
 add_test(NAME cli.allan.svg_written COMMAND ${CMAKE_COMMAND} -E cat ${bn_allan_dir}/adev.svg)
 set_tests_properties(cli.allan.svg_written PROPERTIES LABELS cli DEPENDS cli.allan.readings
   FIXTURES_REQUIRED allan_log
-  PASS_REGULAR_EXPRESSION "^<svg .*Allan deviation \\(deg/h\\).*<polyline.*Allan deviation \\(ug\\).*</svg>")
+  PASS_REGULAR_EXPRESSION "^<\\?xml[^\n]*\n<svg .*Allan deviation \\(deg/h\\).*<polyline.*Allan deviation \\(ug\\).*</svg>")
 # usage and data errors
 file(WRITE ${bn_allan_dir}/bad.log "0 0 1e-5 0 0 0.98\n0 0 1e-5 0 zero 0.98\n")
 bn_allan_expect(no_rate 2 "--rate is required" ".*" "${bn_allan_log}")

@@ -33,6 +33,15 @@ foreach(w 1 2 3)
                    -o ${bn_plot_dir}/iscwsa_${w}.csv)
   list(APPEND bn_plot_setup cli.plot.setup.iscwsa${w})
 endforeach()
+# a static LN-200 (simulated with its error model, 20 min at 10 Hz) and its
+# Allan table as `borenav allan -o` writes it
+add_test(NAME cli.plot.setup.static
+         COMMAND borenav_cli simulate --preset static --imu ln200 --seed 7 --rate 10
+                 -o ${bn_plot_dir}/static10.log)
+add_test(NAME cli.plot.setup.allan
+         COMMAND borenav_cli allan ${bn_plot_dir}/static10.log --rate 10 -o ${bn_plot_dir}/allan.csv)
+set_tests_properties(cli.plot.setup.allan PROPERTIES DEPENDS cli.plot.setup.static)
+list(APPEND bn_plot_setup cli.plot.setup.static cli.plot.setup.allan)
 set_tests_properties(${bn_plot_setup} PROPERTIES FIXTURES_SETUP plot_inputs LABELS "cli;plot")
 
 if(ZLIB_FOUND)
@@ -49,9 +58,15 @@ set(truth ${PROJECT_SOURCE_DIR}/data/sample_1hz_truth.csv)
 # name, window W,H (= --size), then '|'-separated arguments after `plot`
 function(bn_plot_render name window args)
   string(REPLACE "," "x" size "${window}")
+  set(cmdargs "plot|${args}|--size|${size}")
+  set(outopt -o)
+  if(args MATCHES "^allan\\|")  # borenav allan's own plot (--svg)
+    set(cmdargs "${args}")
+    set(outopt --svg)
+  endif()
   add_test(NAME cli.plot.render.${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
-                   "-DARGS=plot|${args}|--size|${size}" -DSVG=${bn_plot_dir}/${name}.svg
+                   "-DARGS=${cmdargs}" -DOUT_OPT=${outopt} -DSVG=${bn_plot_dir}/${name}.svg
                    -DPNG=${bn_plot_dir}/${name}.png -DINK=${bn_png_ink} -DWINDOW=${window}
                    -P ${CMAKE_CURRENT_LIST_DIR}/scripts/render.cmake)
   set_tests_properties(cli.plot.render.${name} PROPERTIES LABELS "cli;plot"
@@ -68,6 +83,9 @@ bn_plot_render(angles 1000,900 "${z}|${f}|--truth|${truth}|--kind|angles")
 bn_plot_render(angles_md 1000,600 "${bn_plot_dir}/iscwsa_1.csv|--kind|angles|--x|md_m")
 bn_plot_render(errors 1000,900 "${z}|${f}|--truth|${truth}|--kind|errors|--title|sample log: errors against the truth")
 bn_plot_render(allan 1100,520 "${bn_plot_src}/allan_fixture.csv")
+bn_plot_render(allan_table 1100,520 "${bn_plot_dir}/allan.csv|--kind|allan")
+# borenav allan --svg, drawn by the same library
+bn_plot_render(allan_own 1100,520 "allan|${bn_plot_dir}/static10.log|--rate|10")
 # a listing with replay --survey-out's ellipse and sigma columns (synthetic)
 bn_plot_render(listing_ellipses 1200,560
   "${bn_plot_src}/listing_ellipses.csv|--kind|well|--vs-azimuth|45|--ellipse-scale|10")

@@ -6,10 +6,14 @@
 # "SKIP: png_ink was not built" without zlib.
 # (In scripts/ so that tests/CMakeLists.txt, which includes tests/*/*.cmake, does not.)
 #   cmake -DCMD=borenav -DARGS="plot|a.csv|..." -DSVG=out.svg -DPNG=out.png
-#         -DINK=png_ink -DWINDOW=W,H [-DMIN_COLOUR=F] -P render.cmake
+#         -DINK=png_ink -DWINDOW=W,H [-DMIN_COLOUR=F] [-DOUT_OPT=--svg] -P render.cmake
 string(REPLACE "|" ";" args "${ARGS}")
 file(REMOVE "${SVG}" "${PNG}")
-execute_process(COMMAND ${CMD} ${args} -o ${SVG} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT DEFINED OUT_OPT)
+  set(OUT_OPT -o)  # the option that names the SVG (borenav allan: --svg)
+endif()
+execute_process(COMMAND ${CMD} ${args} ${OUT_OPT} ${SVG} RESULT_VARIABLE rc OUTPUT_QUIET
+                ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "borenav ${args} failed (${rc}): ${err}")
 endif()
