@@ -1,5 +1,5 @@
 # man_page.cmake: docs/borenav.1 stays true to the tool: every subcommand of
-# `borenav --help` has its entry (a ".B NAME" line under COMMANDS) and every
+# `borenav --help` has its entry (a ".TP" then ".B NAME ..." under COMMANDS) and every
 # help topic is named in it.
 #   cmake -DCMD=borenav -DMAN=docs/borenav.1 -P man_page.cmake
 execute_process(COMMAND ${CMD} --help OUTPUT_VARIABLE out RESULT_VARIABLE rc)
@@ -19,7 +19,7 @@ foreach(l IN LISTS lines)
   elseif(l MATCHES "^  ([a-z][a-z0-9-]*) " AND section)
     set(name ${CMAKE_MATCH_1})
     math(EXPR n "${n} + 1")
-    if(section STREQUAL commands AND NOT man MATCHES "\n\\.B ${name}[ \n]")
+    if(section STREQUAL commands AND NOT man MATCHES "\n\\.TP\n\\.B ${name}[ \n]")
       list(APPEND missing "command ${name}")
     elseif(section STREQUAL topics AND NOT man MATCHES "\\.BR? ${name}[ ,.\n]")
       list(APPEND missing "topic ${name}")
