@@ -24,6 +24,8 @@ const topic topics[] = {
      "  survey listing      md_m,inc_deg,azi_deg,tvd_m,north_m,east_m,dls_deg30m,vs_m\n"
      "  stationary schedule t_start_s,t_end_s\n"
      "  height profile      t_s,h_m\n"
+     "  depth log           t_s,md_m\n"
+     "  Allan table         tau_s,m,clusters,adev_wx_dph,...,adev_fz_ug (borenav allan -o)\n"
      "  SVG plots           borenav plot (docs/cli.md, \"SVG conventions\")\n"
      "Rules: CSV with one header line of column names carrying their units\n"
      "(t_s, md_m, inc_deg); '#' lines and blank lines skipped; every cell a\n"
