@@ -26,7 +26,10 @@ add_test(NAME cli.plot.setup.zupt
 add_test(NAME cli.plot.setup.free
          COMMAND borenav_cli replay ${PROJECT_SOURCE_DIR}/data/sample_1hz.log ${bn_plot_start}
                  --hold-height -o ${bn_plot_dir}/free.csv)
-set(bn_plot_setup cli.plot.setup.zupt cli.plot.setup.free)
+add_test(NAME cli.plot.setup.smooth
+         COMMAND borenav_cli replay ${PROJECT_SOURCE_DIR}/data/sample_1hz.log ${bn_plot_start}
+                 --zupt auto --height-aid 1106.6 --smooth -o ${bn_plot_dir}/smooth.csv)
+set(bn_plot_setup cli.plot.setup.zupt cli.plot.setup.free cli.plot.setup.smooth)
 foreach(w 1 2 3)
   add_test(NAME cli.plot.setup.iscwsa${w}
            COMMAND borenav_cli survey --plan ${PROJECT_SOURCE_DIR}/data/iscwsa/iscwsa_${w}.csv
@@ -75,13 +78,14 @@ function(bn_plot_render name window args)
 endfunction()
 set(z ${bn_plot_dir}/zupt.csv)
 set(f ${bn_plot_dir}/free.csv)
-bn_plot_render(plan 900,640 "${z}|${f}|--truth|${truth}|--kind|plan|--labels|ZUPT+height,free")
+set(sm ${bn_plot_dir}/smooth.csv)
+bn_plot_render(plan 900,640 "${z}|${sm}|${f}|--truth|${truth}|--kind|plan|--labels|ZUPT+height,smoothed,free")
 bn_plot_render(section 900,640 "${z}|--kind|section|--vs-azimuth|30|--ellipse-scale|100")
 bn_plot_render(well 1200,560
   "${bn_plot_dir}/iscwsa_1.csv|${bn_plot_dir}/iscwsa_2.csv|${bn_plot_dir}/iscwsa_3.csv|--kind|well|--labels|ISCWSA 1,ISCWSA 2,ISCWSA 3")
 bn_plot_render(angles 1000,900 "${z}|${f}|--truth|${truth}|--kind|angles")
 bn_plot_render(angles_md 1000,600 "${bn_plot_dir}/iscwsa_1.csv|--kind|angles|--x|md_m")
-bn_plot_render(errors 1000,900 "${z}|${f}|--truth|${truth}|--kind|errors|--title|sample log: errors against the truth")
+bn_plot_render(errors 1000,900 "${z}|${sm}|${f}|--truth|${truth}|--kind|errors|--labels|filter,smoothed,free|--title|sample log: errors against the truth")
 bn_plot_render(allan 1100,520 "${bn_plot_src}/allan_fixture.csv")
 bn_plot_render(allan_table 1100,520 "${bn_plot_dir}/allan.csv|--kind|allan")
 # borenav allan --svg, drawn by the same library
