@@ -25,6 +25,8 @@ const topic topics[] = {
      "  stationary schedule t_start_s,t_end_s\n"
      "  height profile      t_s,h_m\n"
      "  depth log           t_s,md_m\n"
+     "  calibration file    key = value text (borenav calibrate -o, replay --calibration)\n"
+     "  scenario, IMU spec  key = value text (borenav simulate)\n"
      "  Allan table         tau_s,m,clusters,adev_wx_dph,...,adev_fz_ug (borenav allan -o)\n"
      "  SVG plots           borenav plot (docs/cli.md, \"SVG conventions\")\n"
      "Rules: CSV with one header line of column names carrying their units\n"
