@@ -264,6 +264,16 @@ void load(const std::string &path, const std::string &label, input &in)
   }
   std::string err;
   if (!read_table(path, in.t, err)) throw plot_error{EXIT_DATA, err};
+  // a survey listing in feet (survey --units ft): plotted in metres
+  if (in.t.col("tvd_m") < 0 && in.t.col("tvd_ft") >= 0) {
+    for (std::size_t c = 0; c < in.t.cols.size(); ++c) {
+      std::string &n = in.t.cols[c];
+      if (n.size() > 3 && n.compare(n.size() - 3, 3, "_ft") == 0 && in.t.col(n.substr(0, n.size() - 3) + "_m") < 0) {
+        n = n.substr(0, n.size() - 3) + "_m";
+        for (auto &r : in.t.rows) r[c] *= 0.3048;  // international foot
+      }
+    }
+  }
   in.label = label.empty() ? base_name(path) : label;
   in.header = header_line(path);
   if (in.t.rows.empty())

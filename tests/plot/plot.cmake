@@ -45,6 +45,10 @@ add_test(NAME cli.plot.setup.allan
          COMMAND borenav_cli allan ${bn_plot_dir}/static10.log --rate 10 -o ${bn_plot_dir}/allan.csv)
 set_tests_properties(cli.plot.setup.allan PROPERTIES DEPENDS cli.plot.setup.static)
 list(APPEND bn_plot_setup cli.plot.setup.static cli.plot.setup.allan)
+add_test(NAME cli.plot.setup.iscwsa1_ft
+         COMMAND borenav_cli survey --plan ${PROJECT_SOURCE_DIR}/data/iscwsa/iscwsa_1.csv --units ft
+                 -o ${bn_plot_dir}/iscwsa_1_ft.csv)
+list(APPEND bn_plot_setup cli.plot.setup.iscwsa1_ft)
 set_tests_properties(${bn_plot_setup} PROPERTIES FIXTURES_SETUP plot_inputs LABELS "cli;plot")
 
 if(ZLIB_FOUND)
@@ -85,6 +89,8 @@ bn_plot_render(well 1200,560
   "${bn_plot_dir}/iscwsa_1.csv|${bn_plot_dir}/iscwsa_2.csv|${bn_plot_dir}/iscwsa_3.csv|--kind|well|--labels|ISCWSA 1,ISCWSA 2,ISCWSA 3")
 bn_plot_render(angles 1000,900 "${z}|${f}|--truth|${truth}|--kind|angles")
 bn_plot_render(angles_md 1000,600 "${bn_plot_dir}/iscwsa_1.csv|--kind|angles|--x|md_m")
+# a listing in feet is drawn in metres: over the metre listing, one line
+bn_plot_render(well_ft 1200,560 "${bn_plot_dir}/iscwsa_1.csv|${bn_plot_dir}/iscwsa_1_ft.csv|--kind|well|--labels|metres,feet")
 bn_plot_render(errors 1000,900 "${z}|${sm}|${f}|--truth|${truth}|--kind|errors|--labels|filter,smoothed,free|--title|sample log: errors against the truth")
 bn_plot_render(allan 1100,520 "${bn_plot_src}/allan_fixture.csv")
 bn_plot_render(allan_table 1100,520 "${bn_plot_dir}/allan.csv|--kind|allan")
