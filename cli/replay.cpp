@@ -20,6 +20,7 @@
 #include "ln200_log.h"
 #include "local_frame.h"
 #include "postprocess.h"
+#include "progress.h"
 #include "stations.h"
 #include "table_io.h"
 
@@ -129,6 +130,8 @@ const char *const kHelp =
     "  -o FILE             write the CSV to FILE (default stdout).  FILE is\n"
     "                      written as FILE.part and renamed when the run\n"
     "                      succeeds, so a failed run leaves no partial FILE\n"
+    "  --quiet             no progress display (shown on stderr only when it is a\n"
+    "                      terminal: samples, rate, percent, elapsed)\n"
     "  -h, --help          this text\n"
     "Output: t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,\n"
     "pitch_deg,roll_deg,azimuth_deg: one header line, the initial state at the\n"
@@ -159,6 +162,7 @@ struct options {
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
   bool smooth = false, backward = false, no_adapt = false;
+  bool quiet = false;  // no progress display
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
@@ -399,6 +403,8 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.time_column);
     } else if (a == "--increments") {
       ok = flag(o.increments);
+    } else if (a == "--quiet") {
+      ok = flag(o.quiet);
     } else if (a == "-" || a[0] != '-') {
       if (!o.log.empty()) {
         err = "more than one LOG given ('" + o.log + "', '" + a + "')";
@@ -859,7 +865,9 @@ int cmd_replay(int argc, char **argv)
   long k = 0, n_rows = 1;
   unsigned long n_vib = 0;
   const int kMaxGapWarnings = 5;
+  progress prog("borenav replay", in, "samples", o.quiet);
   while (got > 0) {
+    prog.tick(reader.samples());
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
       std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
@@ -982,6 +990,7 @@ int cmd_replay(int argc, char **argv)
     std::fprintf(stderr, "%s\n", err.c_str());
     return fail(EXIT_DATA);
   }
+  prog.finish(reader.samples());
   close_in();
 
   if (post) {
