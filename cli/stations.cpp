@@ -163,51 +163,19 @@ void station_builder::close(const bn_nav &nav)
   s.ins_east_m = ins_last_[0];
   s.ins_north_m = ins_last_[1];
   s.ins_tvd_m = -ins_last_[2];
-  // minimum curvature from the previous station or the tie-on
+  // the second position of an indexed station replaces the first (the
+  // filter has used both by now)
+  if (!st_.empty() && std::fabs(s.md_m - st_.back().md_m) < merge_md_m) st_.pop_back();
+  // minimum curvature from the previous station, or the tie-on, or (neither)
+  // this station at the origin
   bn_survey_station_d prev, cur;
-  if (st_.empty()) {
-    if (tie_.given) {
-      prev.md_m = tie_.md_m;
-      prev.inc_rad = tie_.inc_deg * kD2R;
-      prev.azi_rad = tie_.azi_deg * kD2R;
-      prev.tvd_m = tie_.tvd_m;
-      prev.north_m = tie_.north_m;
-      prev.east_m = tie_.east_m;
-    } else {  // the first station at the origin
-      prev.md_m = s.md_m;
-      prev.inc_rad = inc;
-      prev.azi_rad = azi;
-      prev.tvd_m = prev.north_m = prev.east_m = 0.0;
-    }
-  } else {
+  if (!st_.empty()) {
     const survey_station &p = st_.back();
-    prev.md_m = p.md_m;
-    prev.inc_rad = p.inc_deg * kD2R;
-    prev.azi_rad = p.azi_deg * kD2R;
-    prev.tvd_m = p.tvd_m;
-    prev.north_m = p.north_m;
-    prev.east_m = p.east_m;
-  }
-  if (!st_.empty() && std::fabs(s.md_m - st_.back().md_m) < merge_md_m) {
-    // the second position of an indexed station: it replaces the first
-    // (the filter has used both by now)
-    st_.pop_back();
-    if (st_.empty()) {
-      if (!tie_.given) {
-        prev.md_m = s.md_m;
-        prev.inc_rad = inc;
-        prev.azi_rad = azi;
-        prev.tvd_m = prev.north_m = prev.east_m = 0.0;
-      }
-    } else {
-      const survey_station &p = st_.back();
-      prev.md_m = p.md_m;
-      prev.inc_rad = p.inc_deg * kD2R;
-      prev.azi_rad = p.azi_deg * kD2R;
-      prev.tvd_m = p.tvd_m;
-      prev.north_m = p.north_m;
-      prev.east_m = p.east_m;
-    }
+    prev = {p.md_m, p.inc_deg * kD2R, p.azi_deg * kD2R, p.tvd_m, p.north_m, p.east_m};
+  } else if (tie_.given) {
+    prev = {tie_.md_m, tie_.inc_deg * kD2R, tie_.azi_deg * kD2R, tie_.tvd_m, tie_.north_m, tie_.east_m};
+  } else {
+    prev = {s.md_m, inc, azi, 0.0, 0.0, 0.0};
   }
   cur.md_m = s.md_m;
   cur.inc_rad = inc;

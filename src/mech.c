@@ -16,7 +16,7 @@ bn_mech_cfg bn_mech_cfg_default(void)
   return c;
 }
 
-/* hi + lo += d, error-free (Knuth's TwoSum: no assumption on magnitudes, so
+/* hi + lo += d, exactly (Knuth's TwoSum: no assumption on magnitudes, so
  * it stays exact near h = 0 where the increment can exceed the sum). */
 static void bn_two_sum_add(bn_real *hi, bn_real *lo, bn_real d)
 {
