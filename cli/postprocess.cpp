@@ -236,6 +236,15 @@ bool rts_smoother::run(std::string &err)
         Ps_next[static_cast<std::size_t>(i * n + j)] = Pf[static_cast<std::size_t>(i * n + j)] + s;
       }
     Ps = Ps_next;
+    // P_s <= P_f and P_s >= 0 in exact arithmetic; from a float filter's P
+    // and Phi the recursion can land a variance a rounding below zero (18 of
+    // 16209 sigmas on the vibration test): hold each at 1e-6 of its filtered
+    // value (a sigma floor of 0.1 % of the filter's)
+    for (int i = 0; i < n; ++i) {
+      double &d = Ps[static_cast<std::size_t>(i * n + i)];
+      double fl = 1e-6 * Pf[static_cast<std::size_t>(i * n + i)];
+      if (!(d > fl)) d = fl;
+    }
     for (int i = 0; i < n; ++i) {
       ss_[kk * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)] = std::sqrt(std::fmax(Ps[static_cast<std::size_t>(i * n + i)], 0.0));
       esb_[kk * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)] = ek[i] + dx[static_cast<std::size_t>(i)];

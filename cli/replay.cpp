@@ -621,10 +621,19 @@ int cmd_replay(int argc, char **argv)
       if (ns.sg_sigma[i] > 0.0) e.sg_sigma[i] = static_cast<bn_real>(ns.sg_sigma[i]);
       if (ns.sa_sigma[i] > 0.0) e.sa_sigma[i] = static_cast<bn_real>(ns.sa_sigma[i]);
     }
-    // the detector's per-sample noise follows the same model
+    // The detector's per-sample noise follows the same model: white noise
+    // VRW^2/dt, plus the output quantization, whose carried residual makes
+    // each sample's error a difference of two uniform errors, variance
+    // 2 LSB^2 / 12 per increment (at 400 Hz the LN-200's quantization is a
+    // third of the gyro's white noise: without it the detector saw a still
+    // tool as moving in 98 % of the blocks).
     double dt = 1.0 / o.rate_hz;
-    ncfg.zupt.sf_mps2 = static_cast<bn_real>(std::fmax(ns.vrw_mps_rts[0], 1e-9) / std::sqrt(dt));
-    ncfg.zupt.sw_rps = static_cast<bn_real>(std::fmax(ns.arw_rad_rts[0], 1e-12) / std::sqrt(dt));
+    auto per_sample = [&](double rw, const imu_triad_spec &t) {
+      double q = t.quant_on ? t.lsb[0] / dt : 0.0;
+      return std::sqrt(rw * rw / dt + 2.0 * q * q / 12.0);
+    };
+    ncfg.zupt.sf_mps2 = static_cast<bn_real>(std::fmax(per_sample(ns.vrw_mps_rts[0], spec.accel), 1e-9));
+    ncfg.zupt.sw_rps = static_cast<bn_real>(std::fmax(per_sample(ns.arw_rad_rts[0], spec.gyro), 1e-12));
   }
   ncfg.filter = o.filter() ? 1 : 0;
   ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;

@@ -51,9 +51,20 @@ int main(int argc, char **argv)
   }
   const double max_h = std::atof(argv[3]), end_h = std::atof(argv[4]);
   const double min_end = argc > 5 ? std::atof(argv[5]) : 0.0;
+  // every 1-sigma column (when the filter ran) finite and positive: the
+  // covariance neither collapsed nor blew up
+  long bad_sigma = 0, n_sigma = 0;
+  for (std::size_t c = 0; c < a.cols.size(); ++c) {
+    if (a.cols[c].rfind("sigma_", 0) != 0) continue;
+    for (const auto &r : a.rows) {
+      ++n_sigma;
+      if (!(std::isfinite(r[c]) && r[c] > 0.0)) ++bad_sigma;
+    }
+  }
+  if (n_sigma) std::printf("sigma cells: %ld, not finite or not positive: %ld\n", n_sigma, bad_sigma);
   std::printf("max |north| %.2f m, |east| %.2f m, horizontal %.2f m, |up| %.3f m, |azimuth| %.3f deg; "
               "end north %.2f m, east %.2f m, horizontal %.2f m\n", mn, me, mh, mu, maz, en, ee, eh);
-  bool ok = mh <= max_h && eh <= end_h && eh >= min_end;
+  bool ok = mh <= max_h && eh <= end_h && eh >= min_end && bad_sigma == 0;
   std::printf("bounds: max horizontal <= %g m, end horizontal in [%g, %g] m: %s\n", max_h, min_end,
               end_h, ok ? "ok" : "FAIL");
   return ok ? 0 : 1;

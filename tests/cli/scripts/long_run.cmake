@@ -1,0 +1,25 @@
+# long_run.cmake: simulate a long static LN-200 run, replay it, bound it.
+file(READ ${SCN} text)
+string(REGEX REPLACE "\nhold = [0-9]+" "\nhold = ${HOLD}" text "${text}")
+string(REGEX REPLACE "\nlog_rate_hz = [0-9]+" "\nlog_rate_hz = ${LOGRATE}" text "${text}")
+file(WRITE ${DIR}/${NAME}.scn "${text}")
+string(REPLACE "|" ";" simargs "${SIMARGS}")
+string(REPLACE "|" ";" rpargs "${RPARGS}")
+string(REPLACE "|" ";" bounds "${BOUNDS}")
+execute_process(COMMAND ${BN} simulate ${DIR}/${NAME}.scn --imu ln200 ${simargs}
+                        -o ${DIR}/${NAME}.log --truth ${DIR}/${NAME}_truth.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${BN} replay ${DIR}/${NAME}.log ${rpargs} -o ${DIR}/${NAME}.csv
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+message(STATUS "${err}")
+file(REMOVE ${DIR}/${NAME}.log)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "replay failed (${rc})")
+endif()
+execute_process(COMMAND ${ERR} ${DIR}/${NAME}.csv ${DIR}/${NAME}_truth.csv ${bounds} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "errors or sigmas beyond the bounds above")
+endif()
