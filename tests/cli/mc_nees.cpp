@@ -6,6 +6,10 @@
 // over the epochs, and the share of epochs whose run-average lies in the
 // two-sided 95 % chi-square band for N runs.
 //   mc_nees T0_START_S TRAJ1 TRUTH1 [TRAJ2 TRUTH2 ...]
+// With the environment BN_NEES_BOUNDS="pos_max vel_max az_in_band_min", the
+// exit code is 1 when the average position NEES exceeds pos_max, the
+// velocity NEES vel_max, or the share of epochs with the azimuth NEES in its
+// band falls below az_in_band_min (%).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -93,5 +97,14 @@ int main(int argc, char **argv)
               "position %.0f %%, velocity %.0f %%, azimuth %.0f %%\n",
               runs, m, t0, mp / m, mv / m, lo3, hi3, ma / m, lo1, hi1, 100.0 * inp / m,
               100.0 * inv / m, 100.0 * ina / m);
+  if (const char *b = std::getenv("BN_NEES_BOUNDS")) {
+    double pmax = 0, vmax = 0, amin = 0;
+    if (std::sscanf(b, "%lf %lf %lf", &pmax, &vmax, &amin) == 3) {
+      bool ok = mp / m <= pmax && mv / m <= vmax && 100.0 * ina / m >= amin;
+      std::printf("bounds: position <= %g, velocity <= %g, azimuth in band >= %g %%: %s\n", pmax,
+                  vmax, amin, ok ? "ok" : "FAIL");
+      return ok ? 0 : 1;
+    }
+  }
   return 0;
 }
