@@ -196,32 +196,6 @@ int parse_options(int argc, char **argv, options &o)
   return -1;
 }
 
-// the line of a table's header, for "file:line" messages about columns
-long header_line(const std::string &path)
-{
-  if (path == "-") return 1;
-  std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (!f) return 1;
-  long ln = 1;
-  bool blank = true, comment = false;
-  int ch;
-  while ((ch = std::fgetc(f)) != EOF) {
-    if (ch == '\n') {
-      if (!blank && !comment) break;
-      ++ln;
-      blank = true;
-      comment = false;
-    } else if (blank && ch == '#') {
-      comment = true;
-      blank = false;
-    } else if (ch != ' ' && ch != '\t' && ch != '\r') {
-      blank = false;
-    }
-  }
-  std::fclose(f);
-  return ln;
-}
-
 // A table read for plotting: its label and column access.
 struct input {
   table t;
@@ -275,7 +249,7 @@ void load(const std::string &path, const std::string &label, input &in)
     }
   }
   in.label = label.empty() ? base_name(path) : label;
-  in.header = header_line(path);
+  in.header = in.t.header_line;
   if (in.t.rows.empty())
     throw plot_error{EXIT_DATA, in.name() + ":" + std::to_string(in.header) + ": no rows to plot"};
 }

@@ -64,32 +64,6 @@ bool parse_units(const char *s, bool &feet)
   return true;
 }
 
-// the line of the header in a plan file, for "file:line" messages about columns
-long header_line(const std::string &path)
-{
-  if (path == "-") return 1;
-  std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (!f) return 1;
-  long ln = 1;
-  bool blank = true, comment = false;
-  int ch;
-  while ((ch = std::fgetc(f)) != EOF) {
-    if (ch == '\n') {
-      if (!blank && !comment) break;
-      ++ln;
-      blank = true;
-      comment = false;
-    } else if (blank && ch == '#') {
-      comment = true;
-      blank = false;
-    } else if (ch != ' ' && ch != '\t' && ch != '\r') {
-      blank = false;
-    }
-  }
-  std::fclose(f);
-  return ln;
-}
-
 const char *status_reason(bn_status st)
 {
   switch (st) {
@@ -191,12 +165,12 @@ int cmd_survey(int argc, char **argv)
     std::string hint;
     if (cm < 0 && t.col(plan_feet ? "md_m" : "md_ft") >= 0)
       hint = plan_feet ? " (it has md_m: drop --plan-units ft)" : " (it has md_ft: use --plan-units ft)";
-    std::fprintf(stderr, "%s:%ld: no column '%s' in the header%s\n", plan.c_str(), header_line(plan),
+    std::fprintf(stderr, "%s:%ld: no column '%s' in the header%s\n", plan.c_str(), t.header_line,
                  miss.c_str(), hint.c_str());
     return EXIT_DATA;
   }
   if (t.rows.empty()) {
-    std::fprintf(stderr, "%s:%ld: no stations\n", plan.c_str(), header_line(plan));
+    std::fprintf(stderr, "%s:%ld: no stations\n", plan.c_str(), t.header_line);
     return EXIT_DATA;
   }
   const double plan_scale = plan_feet ? BN_SURVEY_FT_M : 1.0;

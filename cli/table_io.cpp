@@ -108,6 +108,7 @@ bool read_table(const std::string &path, table &t, std::string &err)
         p = c + 1;
       }
       have_header = true;
+      t.header_line = ln;
       continue;
     }
     std::string reason;

@@ -17,6 +17,7 @@ struct table {
   std::vector<std::string> cols;        // header names, in file order
   std::vector<std::vector<double>> rows;
   std::vector<long> line_no;            // source line of each row (1-based)
+  long header_line = 0;                 // source line of the header (1-based)
   int col(const std::string &name) const;  // index of a column, -1 when absent
 };
 

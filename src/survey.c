@@ -18,19 +18,7 @@
 #define MC_TAN tan
 #define MC_ATAN2 atan2
 #define MC_FABS fabs
-#include "survey_mc.inc"
-#undef MC_T
-#undef MC_FN
-#undef MC_STATION
-#undef MC_COURSE
-#undef MC_COMP
-#undef MC_L
-#undef MC_SQRT
-#undef MC_SIN
-#undef MC_COS
-#undef MC_TAN
-#undef MC_ATAN2
-#undef MC_FABS
+#include "survey_mc.inc" /* undefines the MC_ parameters */
 
 /* bn_real, compensated position sums: per-station / per-sample core use.
  * In the double build this is a second double copy of the object code (the
@@ -47,19 +35,7 @@
 #define MC_TAN bn_tan
 #define MC_ATAN2 bn_atan2
 #define MC_FABS bn_fabs
-#include "survey_mc.inc"
-#undef MC_T
-#undef MC_FN
-#undef MC_STATION
-#undef MC_COURSE
-#undef MC_COMP
-#undef MC_L
-#undef MC_SQRT
-#undef MC_SIN
-#undef MC_COS
-#undef MC_TAN
-#undef MC_ATAN2
-#undef MC_FABS
+#include "survey_mc.inc" /* undefines the MC_ parameters */
 
 bn_status bn_survey_station_init(bn_survey_station *s, bn_real md_m, bn_real inc_rad,
                                  bn_real azi_rad, bn_real tvd_m, bn_real north_m, bn_real east_m)

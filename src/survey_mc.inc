@@ -180,3 +180,17 @@ bn_status MC_FN(bn_survey_interp)(const MC_STATION *s1, const MC_STATION *s2, MC
   }
   return BN_OK;
 }
+
+/* the parameters of this instantiation end here */
+#undef MC_T
+#undef MC_FN
+#undef MC_STATION
+#undef MC_COURSE
+#undef MC_COMP
+#undef MC_L
+#undef MC_SQRT
+#undef MC_SIN
+#undef MC_COS
+#undef MC_TAN
+#undef MC_ATAN2
+#undef MC_FABS
