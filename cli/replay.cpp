@@ -598,8 +598,15 @@ int cmd_replay(int argc, char **argv)
     // The filter's noise model from the IMU specification (the simulator's
     // file format, docs/formats.md): white noise as given; each bias is one
     // first-order Gauss-Markov state whose sigma covers the turn-on bias and
-    // the in-run instability together (root sum of squares) with the
-    // instability's correlation time (1 h when the spec has none).
+    // the in-run instability together (root sum of squares, s^2 = s_on^2 +
+    // s_in^2) and whose driving noise is the instability's alone, 2 s_in^2 /
+    // tau_in: tau = tau_in s^2 / s_in^2 (docs/drilling.md, "The filter's
+    // 1-sigma"). Giving the sum the instability's tau instead told the filter
+    // the turn-on bias was forgotten every tau_in (5 min for the LN-200's
+    // gyros), so that stations far apart looked like independent looks at
+    // the azimuth and its sigma shrank 2-5x below the error. A spec without
+    // an instability makes the bias a constant (tau 1e7 s); with neither
+    // term the old 1 h stays.
     imu_spec spec;
     std::string ierr;
     if (!imu_spec_load(o.imu, spec, ierr)) {
@@ -616,10 +623,18 @@ int cmd_replay(int argc, char **argv)
           pos(std::hypot(ns.bg_turn_on_rps[i], ns.bg_sigma_rps[i]), 1e-9));
       e.ba_sigma_mps2[i] = static_cast<bn_real>(
           pos(std::hypot(ns.ba_turn_on_mps2[i], ns.ba_sigma_mps2[i]), 1e-9));
-      e.bg_tau_s[i] = static_cast<bn_real>(pos(ns.bg_tau_s[i], 3600.0));
-      e.ba_tau_s[i] = static_cast<bn_real>(pos(ns.ba_tau_s[i], 3600.0));
+      auto tau = [](double on, double in, double tau_in) {
+        if (in > 0.0 && tau_in > 0.0) return std::fmin(tau_in * (1.0 + (on / in) * (on / in)), 1e7);
+        return on > 0.0 ? 1e7 : 3600.0;
+      };
+      e.bg_tau_s[i] = static_cast<bn_real>(tau(ns.bg_turn_on_rps[i], ns.bg_sigma_rps[i], ns.bg_tau_s[i]));
+      e.ba_tau_s[i] = static_cast<bn_real>(tau(ns.ba_turn_on_mps2[i], ns.ba_sigma_mps2[i], ns.ba_tau_s[i]));
       if (ns.sg_sigma[i] > 0.0) e.sg_sigma[i] = static_cast<bn_real>(ns.sg_sigma[i]);
       if (ns.sa_sigma[i] > 0.0) e.sa_sigma[i] = static_cast<bn_real>(ns.sa_sigma[i]);
+      // scale-factor states (21) when the spec has scale errors: every
+      // toolface turn otherwise adds an unmodelled scale x angle to the
+      // azimuth (150 ppm x 180 deg = 0.03 deg per two-position station)
+      if (ns.sg_sigma[i] > 0.0 || ns.sa_sigma[i] > 0.0) e.scale_states = 1;
     }
     // The detector's per-sample noise follows the same model: white noise
     // VRW^2/dt, plus the output quantization, whose carried residual makes
@@ -802,6 +817,35 @@ int cmd_replay(int argc, char **argv)
     return EXIT_USAGE;
   }
   nav.lpf = fe.lowpass();  // the detector sees the unfiltered sample
+  if (o.fe.align_seconds > 0) {
+    // After a coarse alignment the azimuth is a single-position gyrocompass:
+    // it makes the east gyro read zero, so its error is the bias along east
+    // (e_b = C_b2l^T e_E in body axes) plus that gyro's white noise averaged
+    // over T, over the Earth rate's horizontal part. In the filter's terms
+    // (its ZARU row along east, bn_ekf_update_zaru: We cos lat phi_U = e_b .
+    // x_bg):  phi_U = e_b . x_bg / (We cos lat) + n,
+    //   var phi_U = (sum e_i^2 P_bg,i + ARW^2 / T) / (We cos lat)^2,
+    //   cov(phi_U, x_bg,i) = e_i P_bg,i / (We cos lat)
+    // (docs/drilling.md, "What bounds azimuth"). The default (0.57 deg, no
+    // correlation) claimed 10x what a 1 deg/h gyro can gyrocompass.
+    const double wc = static_cast<double>(cfg.earth.we_rps) * std::cos(lat0);
+    double var = 0.0, eb[3];
+    for (int i = 0; i < 3; ++i) {
+      eb[i] = static_cast<double>(C_align[0][i]);
+      var += eb[i] * eb[i] * static_cast<double>(nav.ekf.P[BN_EKF_BG + i][BN_EKF_BG + i]);
+    }
+    const double arw = static_cast<double>(ncfg.ekf.arw_rad_rts[0]);
+    var = (var + arw * arw / o.fe.align_seconds) / (wc * wc);
+    if (var > static_cast<double>(nav.ekf.P[BN_EKF_ATT + 2][BN_EKF_ATT + 2])) {
+      nav.ekf.P[BN_EKF_ATT + 2][BN_EKF_ATT + 2] = static_cast<bn_real>(var);
+      for (int i = 0; i < 3; ++i) {
+        const bn_real c = static_cast<bn_real>(
+            eb[i] * static_cast<double>(nav.ekf.P[BN_EKF_BG + i][BN_EKF_BG + i]) / wc);
+        nav.ekf.P[BN_EKF_ATT + 2][BN_EKF_BG + i] = c;
+        nav.ekf.P[BN_EKF_BG + i][BN_EKF_ATT + 2] = c;
+      }
+    }
+  }
   lowpass_in_nav = true;
 
   const bool to_stdout = o.out.empty() || o.out == "-";
