@@ -1,0 +1,113 @@
+/*
+ * test_ekf_heading_unobservable: at rest, the east gyro bias and the azimuth
+ * error are one number (docs/drilling.md, "What bounds azimuth"): a filter
+ * may learn their combination We cos(lat) psi - b_E, never psi alone.
+ *
+ * A level IMU at rest (azimuth 0: body x east) at 51.08 deg N, the LN-200
+ * noise model of cli/replay.cpp's noise set-up (ARW 0.07 deg/sqrt(h), VRW
+ * 0.07 m/s/sqrt(h), gyro bias 1.005 deg/h with tau 30 300 s, accelerometer
+ * bias 300 ug with tau 22 200 s), start azimuth sigma 0.1145 rad (6.56 deg),
+ * a ZUPT every 1 s step for 1000 s.  Oracle (closed form): the combination
+ * known exactly leaves
+ *     1 / sigma_psi^2 = 1 / sigma_psi0^2 + (We cos lat)^2 / sigma_b^2
+ * i.e. 4.464 deg; a plain numpy Kalman filter of the same model gives
+ * 4.478 deg (the Gauss-Markov bias decays by 3 % in 1000 s, a little less
+ * information).  Tolerance: -0.5 % / +1 % of 4.464 deg.
+ *
+ * 1. Error-free samples: the filter must stay at the bound (passes).
+ * 2. The same with the accelerometers' white noise in the samples: printed,
+ *    not asserted.  bn_ekf_predict builds [f_l x] from the noisy sum and the
+ *    azimuth sigma falls to 1.8 deg (ZUPT sigma 1 mm/s): the spurious heading
+ *    information docs/drilling.md describes, for the core's owners.
+ * 3. The noise in the samples, the interval sum's horizontal part replaced by
+ *    the noise-free value before each prediction (the proposed core fix):
+ *    back at the bound (asserted: it shows where the information comes from).
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "borenav/bn_earth.h"
+#include "borenav/bn_ekf.h"
+#include "borenav/bn_mech.h"
+#include "check.h"
+
+#define PI 3.14159265358979323846
+
+/* deterministic N(0,1): a 64-bit LCG through Box-Muller */
+static unsigned long long rng_state = 12345u;
+static double uniform01(void)
+{
+  rng_state = rng_state * 6364136223846793005ull + 1442695040888963407ull;
+  return ((double)(rng_state >> 11) + 0.5) / 9007199254740992.0;
+}
+static double gauss(void)
+{
+  double u1 = uniform01(), u2 = uniform01();
+  return sqrt(-2.0 * log(u1)) * cos(2.0 * PI * u2);
+}
+
+/* mode 0: exact samples; 1: accelerometer noise; 2: noise + noise-free F */
+static double sigma_psi_after(int mode, double zupt_sigma, double *combo_limit_deg)
+{
+  const double d2r = PI / 180.0, dph = d2r / 3600.0, lat = 51.08 * d2r;
+  bn_mech_cfg mc = bn_mech_cfg_default();
+  const bn_earth *E = &mc.earth;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_ekf f;
+  bn_nav_state x;
+  const bn_real v0[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  const double we = (double)E->we_rps, g = (double)bn_earth_gravity(E, (bn_real)lat, BN_R(0.0));
+  const double vrw = 0.07 / 60.0, sb = 1.005 * dph, s0 = 0.1145;
+  int i, k;
+  for (i = 0; i < 3; ++i) {
+    c.arw_rad_rts[i] = (bn_real)(0.07 * d2r / 60.0);
+    c.vrw_mps_rts[i] = (bn_real)vrw;
+    c.bg_sigma_rps[i] = (bn_real)sb;
+    c.bg_tau_s[i] = BN_R(30300.0);
+    c.ba_sigma_mps2[i] = (bn_real)(300e-6 * 9.80665);
+    c.ba_tau_s[i] = BN_R(22200.0);
+    c.p0_pos_m[i] = BN_R(0.01);
+    c.p0_vel_mps[i] = BN_R(0.01);
+    c.p0_att_rad[i] = BN_R(1e-3);
+  }
+  c.p0_att_rad[2] = (bn_real)s0;
+  if (bn_ekf_init(&f, &c) != BN_OK) return -1.0;
+  bn_nav_state_set(&x, (bn_real)lat, BN_R(0.0), BN_R(0.0), v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  for (k = 0; k < 1000; ++k) {
+    bn_sample s;
+    s.dt_s = BN_R(1.0);
+    s.dtheta_b[0] = BN_R(0.0);
+    s.dtheta_b[1] = (bn_real)(we * cos(lat));
+    s.dtheta_b[2] = (bn_real)(we * sin(lat));
+    s.dv_b[0] = (bn_real)(mode ? vrw * gauss() : 0.0);
+    s.dv_b[1] = (bn_real)(mode ? vrw * gauss() : 0.0);
+    s.dv_b[2] = (bn_real)g;
+    bn_ekf_accumulate(&f, &x, E, &s);
+    if (mode == 2) f.acc.f_l_dt[0] = f.acc.f_l_dt[1] = BN_R(0.0);
+    (void)bn_ekf_predict(&f, &x, E);
+    (void)bn_ekf_update_zupt(&f, &x, (bn_real)zupt_sigma, NULL);
+  }
+  {
+    const double wc = we * cos(lat);
+    *combo_limit_deg = 1.0 / sqrt(1.0 / (s0 * s0) + wc * wc / (sb * sb)) / d2r;
+  }
+  return sqrt((double)f.P[BN_EKF_ATT + 2][BN_EKF_ATT + 2]) / d2r;
+}
+
+int main(void)
+{
+  double lim = 0.0;
+  double exact = sigma_psi_after(0, 0.001, &lim);
+  double noisy = sigma_psi_after(1, 0.001, &lim);
+  double fixed = sigma_psi_after(2, 0.001, &lim);
+  check_near("closed-form bound (deg)", lim, 4.464, 0.002, 0.0);
+  /* -0.5 % / +1 %: the GM decay gives a little less information than the
+   * closed form (4.478, +0.3 %); a filter below the bound learns psi alone */
+  check_true("exact samples: sigma_psi >= 0.995 x bound", exact >= 0.995 * lim);
+  check_near("exact samples: sigma_psi (deg)", exact, lim * 1.0025, 0.0, 0.0075);
+  printf("info accelerometer noise in the samples: sigma_psi %.3f deg (spurious heading "
+         "information from [f_l x] built with the noise)\n", noisy);
+  check_near("noise + noise-free F (the proposed fix): sigma_psi (deg)", fixed, lim * 1.0025,
+             0.0, 0.0075);
+  return check_failures();
+}

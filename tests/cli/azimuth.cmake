@@ -1,0 +1,59 @@
+# What bounds azimuth (issue 10; docs/drilling.md "What bounds azimuth",
+# docs/accuracy.md "Azimuth: single-position, two-position, rotary"):
+# simulated wells with LN-200 errors replayed from a coarse alignment with
+# ZUPT/ZARU, measured depth and the borehole constraint
+# (tests/cli/scripts/azimuth.cmake), stations checked against the truth by
+# azimuth_check. The physical limit of a single-position gyrocompass is
+# b / (We cos lat): 1 deg/h of turn-on bias at 51.08 deg N is 6.1 deg.
+add_executable(azimuth_check ${CMAKE_CURRENT_LIST_DIR}/azimuth_check.cpp)
+target_link_libraries(azimuth_check PRIVATE bn_host)
+set(bn_az_dir ${CMAKE_CURRENT_BINARY_DIR}/azimuth)
+function(bn_az_test name scn seed rate form lat lon h bounds labels timeout)
+  add_test(NAME accuracy.azimuth_${name}
+           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DCHECK=$<TARGET_FILE:azimuth_check>
+                   -DSCN=${PROJECT_SOURCE_DIR}/data/sim/${scn} -DDIR=${bn_az_dir}/${name}
+                   -DSEED=${seed} -DRATE=${rate} -DFORM=${form} -DLAT=${lat} -DLON=${lon} -DH=${h}
+                   "-DBOUNDS=${bounds}" -P ${CMAKE_CURRENT_LIST_DIR}/scripts/azimuth.cmake)
+  set_tests_properties(accuracy.azimuth_${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+set(bn_az_site 51.0794278 -114.132858 1106.6)
+
+# Two-position indexing at every station (data/sim/twopos.scn, 300 m, seed 1;
+# about 10 s). Measured: azimuth rms 0.78 deg over the 10 inclined stations,
+# mean (error/sigma)^2 4.2, horizontal error at TD 0.61 m. Bounds: rms
+# 1.2 deg (1.5x; a fifth of the single-position limit, so a two-position
+# station that stopped separating the biases from the Earth rate fails),
+# NEES 8 (the remaining optimism, docs/drilling.md), 1 m at TD.
+bn_az_test(two_position twopos.scn 1 10 rates ${bn_az_site}
+           "azi_rms_max=1.2;azi_nees_max=8;td_err_max=1.0;min_stations=11" accuracy 300)
+
+# Single-position stations on the same well (data/sim/single.scn, seed 2:
+# gyro biases -0.88, -2.07, -0.80 deg/h, a 2-sigma east bias at the start's
+# heading). Measured: azimuth rms 15.0 deg: the physical limit holds, no
+# station removes the east bias (e_b . b / (We cos lat) is 10 deg for this
+# draw at the start; the filter then wanders further, docs/drilling.md).
+# Bounds: at least 5 deg (half the draw's limit: a filter beating it would
+# be using information that is not there), at most 25 deg.
+bn_az_test(single_position single.scn 2 10 rates ${bn_az_site}
+           "azi_rms_min=5;azi_rms_max=25;min_stations=11" accuracy 300)
+
+# Rotary drilling at 60 rpm, single-position stations (data/sim/rotary_well.scn,
+# 100 Hz log, seed 1; about a minute, 100 MB of log, removed after). Measured:
+# azimuth rms 0.52 deg, mean (error/sigma)^2 5.4, 0.74 m at TD. Bounds:
+# rms 0.8 deg (1.5x; an eighth of the single-position limit), NEES 11 (2x),
+# 1.2 m at TD (1.6x).
+bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
+           "azi_rms_max=0.8;azi_nees_max=11;td_err_max=1.2;min_stations=11"
+           "accuracy;soak" 900)
+
+# The industry anchor: a well of ISCWSA #2's profile at 28 deg N
+# (data/sim/iscwsa2.scn, two-position stations, 31 h at 10 Hz, seed 7;
+# a few minutes). Standard MWD (ISCWSA MWD model) gives a 1-sigma ellipse
+# of 8.5 x 2.8 m at TD. Measured: filter ellipse 1.79 x 1.77 m, actual
+# horizontal error 4.55 m, azimuth rms 0.26 deg over 113 inclined stations.
+# Bounds: the ellipse's semi-major axis below MWD's semi-minor (2.8 m: the
+# filter's own 1-sigma beats MWD in every direction), the actual error
+# below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x).
+bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
+           "major_max=2.8;minor_max=2.8;td_err_max=8.5;azi_rms_max=0.5;min_stations=130"
+           "accuracy;soak" 1800)
