@@ -50,7 +50,8 @@ bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
 # (data/sim/iscwsa2.scn, two-position stations, 31 h at 10 Hz, seed 7;
 # a few minutes). Standard MWD (ISCWSA MWD model) gives a 1-sigma ellipse
 # of 8.5 x 2.8 m at TD. Measured: filter ellipse 1.79 x 1.77 m, actual
-# horizontal error 4.55 m, azimuth rms 0.26 deg over 113 inclined stations.
+# horizontal error 4.55 m, azimuth rms 0.26 deg over 113 inclined stations
+# (seeds 1-5: 1.6-10.6 m; the 8.5 m bound holds for this seed, not for all).
 # Bounds: the ellipse's semi-major axis below MWD's semi-minor (2.8 m: the
 # filter's own 1-sigma beats MWD in every direction), the actual error
 # below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x).
