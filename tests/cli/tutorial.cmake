@@ -31,3 +31,13 @@ endforeach()
 add_custom_target(tutorial-figures ${bn_tut_regen}
                   DEPENDS borenav_cli traj_error
                   COMMENT "running docs/tutorial.md's commands: docs/figures/tutorial_*.svg" VERBATIM)
+
+# README.md's five-minute walk, run as written (its block is marked
+# `<!-- test: readme-walk -->`; build/default/cli links to this build's tool)
+add_test(NAME cli.readme.walk
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/README.md -DSTEP=readme-walk
+                 -DSRC=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorial/readme-walk
+                 "-DPATHS=${bn_tut_paths}" -DBIN_LINK=$<TARGET_FILE_DIR:borenav_cli>
+                 -DCHECK=ON -DFLOAT=${bn_tut_float}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/tutorial_step.cmake)
+set_tests_properties(cli.readme.walk PROPERTIES LABELS cli TIMEOUT 300)

@@ -248,6 +248,23 @@ elseif(STEP STREQUAL "temperature")
     expect("${r}, largest horizontal" ${E_MAXH} ${hl} ${hh})
     expect("${r}, largest azimuth" ${E_AZI} ${al} ${ah})
   endforeach()
+elseif(STEP STREQUAL "readme-walk")
+  # README.md: "7 survey stations ... the last at MD 150 m within 0.13 m of
+  # the plan's minimum-curvature position"; bound 0.2 m (the stations'
+  # horizontal 1-sigma there is 0.26 m: a change of the filter that moves
+  # them by more than the README says should update it)
+  file(STRINGS ${WORK}/stations.csv st)
+  list(LENGTH st n)
+  expect("station rows (with the header)" ${n} 8 8)
+  csv_row(stations.csv -1)
+  set(sn ${CSV_north_m})
+  set(se ${CSV_east_m})
+  set(smd ${CSV_md_m})
+  csv_row(plan_listing.csv -1)
+  expect("last station MD" ${smd} 149.99 150.01)
+  execute_process(COMMAND awk -v a=${sn} -v b=${se} -v c=${CSV_north_m} -v d=${CSV_east_m}
+                  "BEGIN { printf \"%.4f\", sqrt((a - c)^2 + (b - d)^2) }" OUTPUT_VARIABLE dh)
+  expect("last station vs plan, horizontal (m)" ${dh} 0 0.2)
 else()
   message(FATAL_ERROR "tutorial_checks.cmake: no checks for step ${STEP}")
 endif()

@@ -6,6 +6,7 @@
 #         -DPATHS=<dir of borenav>:<dir of traj_error> [-DCHECK=ON -DFLOAT=ON|OFF]
 #         [-DFIGURES=<dir>] -P tutorial_step.cmake
 # FIGURES: copy the figures the blocks made there (the tutorial-figures target).
+# BIN_LINK: make WORK/build/default/cli a link to this directory.
 #
 # A block belongs to STEP when the line before its ```sh fence is
 # `<!-- test: STEP -->`.  The blocks run with `sh -e` in WORK, where `data`
@@ -42,6 +43,11 @@ list(LENGTH nl nlines)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/docs/figures)
 file(CREATE_LINK ${SRC}/data ${WORK}/data SYMBOLIC)
+if(DEFINED BIN_LINK)
+  # blocks that call build/default/cli/borenav (README.md) find this build's
+  file(MAKE_DIRECTORY ${WORK}/build/default)
+  file(CREATE_LINK ${BIN_LINK} ${WORK}/build/default/cli SYMBOLIC)
+endif()
 file(WRITE ${WORK}/${STEP}.sh "${script}")
 set(ENV{PATH} "${PATHS}:$ENV{PATH}")
 set(ENV{BORENAV_PROGRESS} 0)
