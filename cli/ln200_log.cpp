@@ -107,10 +107,12 @@ bool ln200_reader::next_line(const char *&b, const char *&e, std::string &err)
     if (keep && pos_) std::memmove(buf_.data(), buf_.data() + pos_, keep);
     pos_ = 0;
     end_ = keep;
-    std::size_t got = std::fread(buf_.data() + end_, 1, buf_.size() - end_, f_);
+    long some = opt_.read_some ? opt_.read_some(buf_.data() + end_, buf_.size() - end_) : 0;
+    std::size_t got = opt_.read_some ? static_cast<std::size_t>(some > 0 ? some : 0)
+                                     : std::fread(buf_.data() + end_, 1, buf_.size() - end_, f_);
     end_ += got;
     if (got == 0) {
-      if (std::ferror(f_)) {
+      if (opt_.read_some ? some < 0 : std::ferror(f_) != 0) {
         err = where(line_ + 1) + "read error: " + std::strerror(errno);
         return false;
       }

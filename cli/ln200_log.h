@@ -24,6 +24,7 @@
 #define BN_CLI_LN200_LOG_H
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct ln200_options {
   double rate_hz = 0.0;      // nominal sample rate (Hz), > 0
   bool time_column = false;  // a leading t_s column
   bool increments = false;   // increment form instead of averaged rates
+  // When set, the reader takes its bytes from here instead of fread: up to
+  // n bytes into buf, returning how many (> 0), 0 at the end, -1 on error
+  // (errno set).  A source may return fewer bytes than asked for at once
+  // (a growing log: follow_input.h), where fread would wait to fill them.
+  std::function<long(char *buf, std::size_t n)> read_some;
 };
 
 struct ln200_record {

@@ -20,6 +20,7 @@
 #include "ln200_log.h"
 #include "local_frame.h"
 #include "postprocess.h"
+#include "follow_input.h"
 #include "progress.h"
 #include "stations.h"
 #include "table_io.h"
@@ -130,6 +131,14 @@ const char *const kHelp =
     "  -o FILE             write the CSV to FILE (default stdout).  FILE is\n"
     "                      written as FILE.part and renamed when the run\n"
     "                      succeeds, so a failed run leaves no partial FILE\n"
+    "  --follow            the log is still being written: wait for new lines and\n"
+    "                      write rows (and --survey-out stations) as they arrive;\n"
+    "                      -o FILE is written in place and flushed whenever the\n"
+    "                      input is caught up with; ends on SIGINT/SIGTERM, at the\n"
+    "                      end of a pipe, or after --follow-idle S s without new\n"
+    "                      data (docs/cli.md)\n"
+    "  --follow-idle S     with --follow: end after S s without new data (default:\n"
+    "                      never), 0 < S <= 1e6\n"
     "  --quiet             no progress display (shown on stderr only when it is a\n"
     "                      terminal: samples, rate, percent, elapsed)\n"
     "  -h, --help          this text\n"
@@ -163,6 +172,8 @@ struct options {
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
   bool smooth = false, backward = false, no_adapt = false;
   bool quiet = false;  // no progress display
+  bool follow = false;      // --follow: a growing log (follow_input.h)
+  double follow_idle_s = 0;  // 0: never end for idleness
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
@@ -405,6 +416,10 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.increments);
     } else if (a == "--quiet") {
       ok = flag(o.quiet);
+    } else if (a == "--follow") {
+      ok = flag(o.follow);
+    } else if (a == "--follow-idle") {
+      ok = value(v) && number_in(a, v, 0, true, 1e6, false, "s", o.follow_idle_s, err);
     } else if (a == "-" || a[0] != '-') {
       if (!o.log.empty()) {
         err = "more than one LOG given ('" + o.log + "', '" + a + "')";
@@ -437,6 +452,10 @@ int parse_options(int argc, char **argv, options &o)
     return usage_error("--smooth needs the filter: give --zupt auto|FILE and/or --height-aid");
   if (o.backward && o.zupt == "off")
     return usage_error("--backward-correction needs ZUPT stations: give --zupt auto|FILE");
+  if (o.follow && (o.smooth || o.backward))
+    return usage_error("--follow writes rows as samples arrive: --smooth and --backward-correction "
+                       "need the whole run first");
+  if (o.follow_idle_s > 0 && !o.follow) return usage_error("--follow-idle needs --follow");
   if (o.smooth && o.backward)
     return usage_error("--smooth and --backward-correction are alternatives: give one");
   if (!o.stations.empty() && (o.depth.empty() || o.survey_out.empty()))
@@ -706,6 +725,13 @@ int cmd_replay(int argc, char **argv)
   lo.rate_hz = o.rate_hz;
   lo.time_column = o.time_column;
   lo.increments = o.increments;
+  follow_options fo;
+  fo.idle_s = o.follow_idle_s;
+  follow_input follow(in, fo);
+  if (o.follow) {
+    follow_input::install_stop_signals();
+    lo.read_some = [&follow](char *b, std::size_t n) { return follow.read_some(b, n); };
+  }
   ln200_reader reader(in, o.log, lo);
 
   // Read the first sample before creating the output: a log that is bad
@@ -805,7 +831,8 @@ int cmd_replay(int argc, char **argv)
   lowpass_in_nav = true;
 
   const bool to_stdout = o.out.empty() || o.out == "-";
-  const std::string part = to_stdout ? std::string() : o.out + ".part";
+  // --follow: FILE in place (a reader watches it grow), not FILE.part
+  const std::string part = to_stdout ? std::string() : o.follow ? o.out : o.out + ".part";
   std::FILE *out = to_stdout ? stdout : std::fopen(part.c_str(), "wb");
   if (!out) {
     std::fprintf(stderr, "borenav replay: cannot write '%s': %s\n", part.c_str(),
@@ -817,7 +844,7 @@ int cmd_replay(int argc, char **argv)
     close_in();
     if (!to_stdout) {
       std::fclose(out);
-      std::remove(part.c_str());
+      if (!o.follow) std::remove(part.c_str());  // what was followed stays
     } else {
       std::fflush(out);
     }
@@ -869,6 +896,37 @@ int cmd_replay(int argc, char **argv)
     return true;
   };
   emit(capture(t_first, nav, 0));
+
+  auto write_file = [&](const std::string &path, bool xml) -> bool {
+    std::string tmp = path + ".part";
+    std::FILE *sf = std::fopen(tmp.c_str(), "wb");
+    if (!sf) return false;
+    if (xml)
+      write_witsml(sf, builder.stations(), o.tie, o.log);
+    else
+      write_station_listing(sf, builder.stations());
+    bool ok = std::fflush(sf) == 0 && !std::ferror(sf);
+    ok = (std::fclose(sf) == 0) && ok;
+    if (ok) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
+    if (!ok) std::remove(tmp.c_str());
+    return ok;
+  };
+  // --follow: whenever the input is caught up with, everything read so far
+  // is made visible: the rows flushed, the station listing rewritten (whole,
+  // renamed into place, so a reader never sees half of one)
+  std::size_t n_written_st = 0;
+  double t_written_st = 0.0;
+  follow.on_wait = [&] {
+    std::fflush(out);
+    const auto &sv = builder.stations();
+    if (o.survey_out.empty() || sv.empty() ||
+        (sv.size() == n_written_st && sv.back().t_s == t_written_st))
+      return;
+    if (write_file(o.survey_out, false) && (o.witsml.empty() || write_file(o.witsml, true))) {
+      n_written_st = sv.size();
+      t_written_st = sv.back().t_s;
+    }
+  };
 
   const long every = o.output_rate_hz > 0 ? std::lround(o.rate_hz / o.output_rate_hz) : 1;
   long k = 0, n_rows = 1;
@@ -1000,6 +1058,12 @@ int cmd_replay(int argc, char **argv)
     return fail(EXIT_DATA);
   }
   prog.finish(reader.samples());
+  if (o.follow)
+    std::fprintf(stderr, "borenav replay: --follow: the input ended (%s) after %ld waits for data\n",
+                 follow.ended_by_signal() ? "signal"
+                 : follow.ended_by_idle() ? "idle"
+                                          : "end of the input",
+                 follow.waits());
   close_in();
 
   if (post) {
@@ -1056,20 +1120,6 @@ int cmd_replay(int argc, char **argv)
       builder.epoch(0.0, false, nav, 0.0, z3, z3, z3, 0.0);  // close an open station
     }
     builder.finish(o.bit_offset);
-    auto write_file = [&](const std::string &path, bool xml) -> bool {
-      std::string tmp = path + ".part";
-      std::FILE *sf = std::fopen(tmp.c_str(), "wb");
-      if (!sf) return false;
-      if (xml)
-        write_witsml(sf, builder.stations(), o.tie, o.log);
-      else
-        write_station_listing(sf, builder.stations());
-      bool ok = std::fflush(sf) == 0 && !std::ferror(sf);
-      ok = (std::fclose(sf) == 0) && ok;
-      if (ok) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
-      if (!ok) std::remove(tmp.c_str());
-      return ok;
-    };
     if (!write_file(o.survey_out, false) || (!o.witsml.empty() && !write_file(o.witsml, true))) {
       std::fprintf(stderr, "borenav replay: cannot write the survey output: %s\n", std::strerror(errno));
       return fail(EXIT_IO);
