@@ -14,6 +14,8 @@
 #    changes when rows are written, never what;
 #  - the same through a pipe, with rows out while the writer pauses;
 #  - a log truncated under the replay stops it with exit 1 and a reason;
+#  - SIGINT ends a follow that has no idle limit: exit 0, a row for every
+#    sample read, the station listing written;
 #  - --follow with --smooth, and --follow-idle without --follow: exit 2.
 # Needs a POSIX sh, sed, cmp (coreutils/diffutils); about 15 s.
 add_test(NAME cli.replay.follow

@@ -72,7 +72,20 @@ cat terr.txt
 [ $rc -eq 1 ] || fail "truncated log: exit $rc, not 1"
 grep -q "shrank" terr.txt || fail "truncated log: no reason given"
 
-# 4. refused combinations
+# 4. SIGINT ends a follow without an idle limit as a complete log would
+sed -n "1,302p" "$L" > sig.log
+$B replay sig.log $ARGS --survey-out sst.csv --follow -o sig.csv 2> serr.txt &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 0 ] || fail "SIGINT: exit $rc, not 0"
+grep -q "input ended (signal)" serr.txt || fail "SIGINT: not reported as the end"
+[ "$(wc -l < sig.csv)" -eq $(( 302 - headers + 2 )) ] || fail "SIGINT: not every sample read has its row"
+[ -f sst.csv ] || fail "SIGINT: no station listing written at the end"
+
+# 5. refused combinations
 $B replay grow.log $ARGS --follow --smooth -o x.csv 2>/dev/null
 [ $? -eq 2 ] || fail "--follow --smooth was not refused"
 $B replay grow.log $ARGS --follow-idle 1 -o x.csv 2>/dev/null
