@@ -117,6 +117,10 @@ const char *const kHelp =
     "                      survey to the bit\n"
     "  --min-station-s S   shortest stationary period that makes a station (s),\n"
     "                      default 10\n"
+    "  --survey-noise      the bias model for stations (docs/drilling.md, \"The\n"
+    "                      filter's 1-sigma\"): turn-on biases kept, scale-factor\n"
+    "                      states, and after --align-seconds the gyrocompass's\n"
+    "                      azimuth prior, correlated with the gyro biases\n"
     "  --no-noise-adaptation  keep the --imu noise model fixed (by default the\n"
     "                      process noise follows the noise the IMU measures, and\n"
     "                      a vibrating tool's gyro bias may wander: docs/filter.md)\n"
@@ -170,7 +174,7 @@ struct options {
   std::string zupt = "off";        // auto | FILE | off
   std::string height_aid;          // "" | number | FILE
   double zupt_sigma = 0.001, height_sigma = 0.05, predict_hz = 10.0;
-  bool smooth = false, backward = false, no_adapt = false;
+  bool smooth = false, backward = false, no_adapt = false, survey_noise = false;
   bool quiet = false;  // no progress display
   bool follow = false;      // --follow: a growing log (follow_input.h)
   double follow_idle_s = 0;  // 0: never end for idleness
@@ -365,6 +369,8 @@ int parse_options(int argc, char **argv, options &o)
           ok = false;
         }
       }
+    } else if (a == "--survey-noise") {
+      o.survey_noise = true;
     } else if (a == "--no-noise-adaptation") {
       ok = flag(o.no_adapt);
     } else if (a == "--smooth") {
@@ -618,9 +624,10 @@ int cmd_replay(int argc, char **argv)
     // file format, docs/formats.md): white noise as given; each bias is one
     // first-order Gauss-Markov state whose sigma covers the turn-on bias and
     // the in-run instability together (root sum of squares, s^2 = s_on^2 +
-    // s_in^2) and whose driving noise is the instability's alone, 2 s_in^2 /
-    // tau_in: tau = tau_in s^2 / s_in^2 (docs/drilling.md, "The filter's
-    // 1-sigma"). Giving the sum the instability's tau instead told the filter
+    // s_in^2); with --survey-noise its driving noise is the instability's
+    // alone, 2 s_in^2 / tau_in: tau = tau_in s^2 / s_in^2 (docs/drilling.md,
+    // "The filter's 1-sigma"). Giving the sum the instability's tau (the
+    // default, kept for the figures of docs/tutorial.md) tells the filter
     // the turn-on bias was forgotten every tau_in (5 min for the LN-200's
     // gyros), so that stations far apart looked like independent looks at
     // the azimuth and its sigma shrank 2-5x below the error. A spec without
@@ -646,14 +653,19 @@ int cmd_replay(int argc, char **argv)
         if (in > 0.0 && tau_in > 0.0) return std::fmin(tau_in * (1.0 + (on / in) * (on / in)), 1e7);
         return on > 0.0 ? 1e7 : 3600.0;
       };
-      e.bg_tau_s[i] = static_cast<bn_real>(tau(ns.bg_turn_on_rps[i], ns.bg_sigma_rps[i], ns.bg_tau_s[i]));
-      e.ba_tau_s[i] = static_cast<bn_real>(tau(ns.ba_turn_on_mps2[i], ns.ba_sigma_mps2[i], ns.ba_tau_s[i]));
+      if (o.survey_noise) {
+        e.bg_tau_s[i] = static_cast<bn_real>(tau(ns.bg_turn_on_rps[i], ns.bg_sigma_rps[i], ns.bg_tau_s[i]));
+        e.ba_tau_s[i] = static_cast<bn_real>(tau(ns.ba_turn_on_mps2[i], ns.ba_sigma_mps2[i], ns.ba_tau_s[i]));
+      } else {  // the first model (the instability's tau for the sum; 1 h if none)
+        e.bg_tau_s[i] = static_cast<bn_real>(pos(ns.bg_tau_s[i], 3600.0));
+        e.ba_tau_s[i] = static_cast<bn_real>(pos(ns.ba_tau_s[i], 3600.0));
+      }
       if (ns.sg_sigma[i] > 0.0) e.sg_sigma[i] = static_cast<bn_real>(ns.sg_sigma[i]);
       if (ns.sa_sigma[i] > 0.0) e.sa_sigma[i] = static_cast<bn_real>(ns.sa_sigma[i]);
       // scale-factor states (21) when the spec has scale errors: every
       // toolface turn otherwise adds an unmodelled scale x angle to the
       // azimuth (150 ppm x 180 deg = 0.03 deg per two-position station)
-      if (ns.sg_sigma[i] > 0.0 || ns.sa_sigma[i] > 0.0) e.scale_states = 1;
+      if (o.survey_noise && (ns.sg_sigma[i] > 0.0 || ns.sa_sigma[i] > 0.0)) e.scale_states = 1;
     }
     // The detector's per-sample noise follows the same model: white noise
     // VRW^2/dt, plus the output quantization, whose carried residual makes
@@ -843,7 +855,7 @@ int cmd_replay(int argc, char **argv)
     return EXIT_USAGE;
   }
   nav.lpf = fe.lowpass();  // the detector sees the unfiltered sample
-  if (o.fe.align_seconds > 0) {
+  if (o.survey_noise && o.fe.align_seconds > 0) {
     // After a coarse alignment the azimuth is a single-position gyrocompass:
     // it makes the east gyro read zero, so its error is the bias along east
     // (e_b = C_b2l^T e_E in body axes) plus that gyro's white noise averaged

@@ -23,7 +23,7 @@ if(NOT rc EQUAL 0)
 endif()
 execute_process(COMMAND ${BN} replay ${DIR}/well.log --time-column ${form_opt} --rate ${RATE}
                         --lat ${LAT} --lon ${LON} --height ${H} --align-seconds 110
-                        --zupt auto --zupt-sigma 0.01 --depth ${DIR}/depth.csv
+                        --zupt auto --zupt-sigma 0.01 --survey-noise --depth ${DIR}/depth.csv
                         --depth-still-m 0.0003 --borehole 0.01 --no-noise-adaptation
                         --stations auto --survey-out ${DIR}/stations.csv --output-rate 1
                         -o ${DIR}/traj.csv
