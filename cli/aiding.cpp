@@ -1,9 +1,13 @@
 // aiding.cpp: see aiding.h.
 #include "aiding.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "table_io.h"
 
 namespace bn {
+
 
 static bool need_cols(const table &t, const char *a, const char *b, int &ia, int &ib,
                       std::string &err)
@@ -11,7 +15,7 @@ static bool need_cols(const table &t, const char *a, const char *b, int &ia, int
   ia = t.col(a);
   ib = t.col(b);
   if (ia < 0 || ib < 0) {
-    err = t.path + ":1: needs the columns " + a + "," + b;
+    err = t.path + ":" + std::to_string(t.header_line) + ": needs the columns " + a + "," + b;
     return false;
   }
   return true;
@@ -23,6 +27,9 @@ bool stationary_schedule::load(const std::string &path, std::string &err)
   if (!read_table(path, t, err)) return false;
   int a, b;
   if (!need_cols(t, "t_start_s", "t_end_s", a, b, err)) return false;
+  if (!column_in_range(t, a, -kMaxAbsTime_s, kMaxAbsTime_s, "s", err) ||
+      !column_in_range(t, b, -kMaxAbsTime_s, kMaxAbsTime_s, "s", err))
+    return false;
   iv_.clear();
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     double s = t.rows[i][a], e = t.rows[i][b];
@@ -38,7 +45,7 @@ bool stationary_schedule::load(const std::string &path, std::string &err)
     iv_.emplace_back(s, e);
   }
   if (iv_.empty()) {
-    err = path + ":0: no intervals in the schedule";
+    err = row_where(t, 0) + "no intervals in the schedule (no data rows)";
     return false;
   }
   cur_ = 0;
@@ -63,16 +70,15 @@ bool height_profile::load(const std::string &text, std::string &err)
   if (!read_table(text, t, err)) return false;
   int a, b;
   if (!need_cols(t, "t_s", "h_m", a, b, err)) return false;
+  if (!column_in_range(t, a, -kMaxAbsTime_s, kMaxAbsTime_s, "s", err) ||
+      !column_in_range(t, b, kMinH_m, kMaxH_m, "m", err) || !column_increases(t, a, err))
+    return false;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    if (!t_.empty() && !(t.rows[i][a] > t_.back())) {
-      err = text + ":" + std::to_string(t.line_no[i]) + ": t_s must increase";
-      return false;
-    }
     t_.push_back(t.rows[i][a]);
     h_.push_back(t.rows[i][b]);
   }
   if (t_.empty()) {
-    err = text + ":0: no rows in the height profile";
+    err = row_where(t, 0) + "no rows in the height profile";
     return false;
   }
   return true;
@@ -101,16 +107,28 @@ bool depth_log::load(const std::string &path, std::string &err)
   if (!read_table(path, t, err)) return false;
   int a, b;
   if (!need_cols(t, "t_s", "md_m", a, b, err)) return false;
+  // time must increase; measured depth may go back (reaming, tripping out)
+  if (!column_in_range(t, a, -kMaxAbsTime_s, kMaxAbsTime_s, "s", err) ||
+      !column_in_range(t, b, kMinMd_m, kMaxMd_m, "m", err) || !column_increases(t, a, err))
+    return false;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    if (!t_.empty() && !(t.rows[i][a] > t_.back())) {
-      err = path + ":" + std::to_string(t.line_no[i]) + ": t_s must increase (the depth log goes back in time)";
-      return false;
+    if (i > 0) {
+      const double v = (t.rows[i][b] - t.rows[i - 1][b]) / (t.rows[i][a] - t.rows[i - 1][a]);
+      if (std::fabs(v) > kMaxDepthSpeed_mps) {
+        char m[160];
+        std::snprintf(m, sizeof m,
+                      "md_m changes at %.4g m/s since line %ld: beyond the limit of %g m/s "
+                      "(a corrupt row?)",
+                      v, t.line_no[i - 1], kMaxDepthSpeed_mps);
+        err = row_where(t, i) + m;
+        return false;
+      }
     }
     t_.push_back(t.rows[i][a]);
     md_.push_back(t.rows[i][b]);
   }
   if (t_.size() < 2) {
-    err = path + ":0: a depth log needs at least two rows";
+    err = row_where(t, 0) + "a depth log needs at least two rows";
     return false;
   }
   return true;

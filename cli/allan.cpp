@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "ln200_log.h"
+#include "option_check.h"
 #include "svg.h"
 #include "table_io.h"
 
@@ -182,8 +183,13 @@ void usage(std::FILE *f)
 
 }  // namespace
 
-int cmd_allan(int argc, char **argv)
+int cmd_allan(int argc_in, char **argv_in)
 {
+  // --name=value as --name value (option_check.h)
+  inline_args args(argc_in, argv_in, {"--help", "--increments", "--time-column"});
+  if (!args.ok()) return args.refuse("allan");
+  const int argc = args.argc();
+  char **argv = args.argv();
   std::string log, out_csv, out_svg;
   ln200_options opt;
   for (int i = 1; i < argc; ++i) {
@@ -202,8 +208,9 @@ int cmd_allan(int argc, char **argv)
       const char *v = need("a rate in Hz");
       if (!v) return EXIT_USAGE;
       double r;
-      if (!parse_double(v, v + std::strlen(v), r) || !(r > 0)) {
-        std::fprintf(stderr, "borenav allan: --rate '%s' is not a positive number\n", v);
+      std::string err;
+      if (!number_in("--rate", v, 0, true, 1e5, false, "Hz", r, err)) {
+        std::fprintf(stderr, "borenav allan: %s\n", err.c_str());
         return EXIT_USAGE;
       }
       opt.rate_hz = r;

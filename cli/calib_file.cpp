@@ -6,6 +6,7 @@
 #include <cstring>
 #include <set>
 
+#include "input_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -62,25 +63,23 @@ bool informational(const std::string &k)
 
 bool read_calib_file(const std::string &path, calib_values &c, std::string &err)
 {
-  std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    err = path + ":0: cannot open: " + std::strerror(errno);
-    return false;
-  }
+  std::string text;
+  if (!read_config_file(path, text, err) || !check_config_text(text, path, err)) return false;
   c = calib_values();
   std::set<std::string> seen;
   std::string line;
   long line_no = 0;
-  int ch;
   bool ok = true;
   auto fail = [&](const std::string &why) {
     err = path + ":" + std::to_string(line_no) + ": " + why;
     ok = false;
   };
+  std::size_t pos = 0;
   for (;;) {
-    line.clear();
-    while ((ch = std::fgetc(f)) != EOF && ch != '\n') line.push_back(static_cast<char>(ch));
-    if (ch == EOF && line.empty()) break;
+    if (pos >= text.size()) break;
+    std::size_t nl = text.find('\n', pos);
+    line = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    pos = nl == std::string::npos ? text.size() : nl + 1;
     ++line_no;
     std::size_t hash = line.find('#');
     std::string body = trim(hash == std::string::npos ? line : line.substr(0, hash));
@@ -103,6 +102,18 @@ bool read_calib_file(const std::string &path, calib_values &c, std::string &err)
           fail(key + ": " + why);
           break;
         }
+        // plausibility: a bias beyond 1 g or 3600 deg/h (1 deg/s) is not a
+        // calibration of a navigation-grade IMU (the LN-200's are 300 ug
+        // and 1 deg/h): a unit mix-up or a corrupt file
+        const double lim = key == "accel_bias_mps2" ? 9.80665 : 3600.0;
+        for (int i = 0; i < 3; ++i)
+          if (std::fabs(v[i]) > lim) {
+            fail(key + ": element " + std::to_string(i + 1) + " = " + std::to_string(v[i]) +
+                 " is outside the valid range [-" + std::to_string(lim) + ", " +
+                 std::to_string(lim) + "]");
+            break;
+          }
+        if (!ok) break;
         for (int i = 0; i < 3; ++i) {
           if (key == "accel_bias_mps2")
             c.accel_bias_mps2[i] = v[i];
@@ -129,13 +140,12 @@ bool read_calib_file(const std::string &path, calib_values &c, std::string &err)
           break;
         }
       } else if (!informational(key)) {
-        fail("unknown key '" + key + "'");
+        fail("unknown key '" + key + "' (valid: format, accel_bias_mps2, accel_sm, gyro_bias_dph, "
+             "gyro_sm, and informational keys info_*, *_sd, *_rms)");
         break;
       }
     }
-    if (ch == EOF) break;
   }
-  std::fclose(f);
   if (!ok) return false;
   for (const char *k : {"accel_bias_mps2", "accel_sm", "gyro_bias_dph"})
     if (!seen.count(k)) {

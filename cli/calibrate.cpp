@@ -15,6 +15,7 @@
 #include "calib_fit.h"
 #include "commands.h"
 #include "ln200_log.h"
+#include "option_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -69,21 +70,11 @@ int usage_error(const std::string &msg)
   return EXIT_USAGE;
 }
 
+// a value in (lo, hi] (option_check.h's message)
 bool number(const std::string &opt, const std::string &t, double lo, double hi, double &v,
             std::string &err)
 {
-  if (!parse_double(t.data(), t.data() + t.size(), v)) {
-    err = opt + ": '" + t + "' is not a finite number";
-    return false;
-  }
-  if (!(v > lo && v <= hi)) {
-    char m[160];
-    std::snprintf(m, sizeof m, "%s: %s is out of the valid range (%g, %g]", opt.c_str(), t.c_str(),
-                  lo, hi);
-    err = m;
-    return false;
-  }
-  return true;
+  return number_in(opt, t, lo, true, hi, false, "", v, err);
 }
 
 int parse(int argc, char **argv, options &o)
@@ -175,8 +166,13 @@ const double kDph = 3.14159265358979323846 / 180.0 / 3600.0;
 
 }  // namespace
 
-int cmd_calibrate(int argc, char **argv)
+int cmd_calibrate(int argc_in, char **argv_in)
 {
+  // --name=value as --name value (option_check.h)
+  inline_args args(argc_in, argv_in, {"--help", "--increments", "--time-column"});
+  if (!args.ok()) return args.refuse("calibrate");
+  const int argc = args.argc();
+  char **argv = args.argv();
   options o;
   int rc = parse(argc, argv, o);
   if (rc >= 0) return rc;

@@ -15,43 +15,37 @@ bool imu_schedule::load(const std::string &path, std::string &err)
   for (const std::string &c : t.cols)
     if (std::find_if(std::begin(known), std::end(known), [&](const char *k) { return c == k; }) ==
         std::end(known)) {
-      err = path + ":1: unknown column '" + c +
+      err = path + ":" + std::to_string(t.header_line) + ": unknown column '" + c +
             "' (t_s, vib_x_gpp, vib_y_gpp, vib_z_gpp, temp_degc)";
       return false;
     }
   const int it = t.col("t_s"), ix = t.col("vib_x_gpp"), iy = t.col("vib_y_gpp"),
             iz = t.col("vib_z_gpp"), iT = t.col("temp_degc");
   if (it < 0) {
-    err = path + ":1: no t_s column";
+    err = path + ":" + std::to_string(t.header_line) + ": no t_s column";
     return false;
   }
+  // plausibility (docs/formats.md, "What the readers accept and refuse"):
+  // time within 1e10 s, vibration up to 1000 g peak-to-peak (beyond any
+  // shock the sensor survives), temperature from -100 to 300 deg C (beyond
+  // any well or test chamber)
   if (t.rows.empty()) {
-    err = path + ":1: no rows";
+    err = path + ":" + std::to_string(t.header_line) + ": no rows";
     return false;
   }
+  if (!column_in_range(t, it, -1e10, 1e10, "s", err) || !column_increases(t, it, err))
+    return false;
+  for (int c : {ix, iy, iz})
+    if (c >= 0 && !column_in_range(t, c, 0.0, 1000.0, "g peak-to-peak", err)) return false;
+  if (iT >= 0 && !column_in_range(t, iT, -100.0, 300.0, "deg C", err)) return false;
   std::vector<row> rows;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::vector<double> &v = t.rows[r];
-    const std::string where = path + ":" + std::to_string(t.line_no[r]) + ": ";
     row w;
     w.t = v[static_cast<std::size_t>(it)];
     const int iv[3] = {ix, iy, iz};
-    for (int k = 0; k < 3; ++k) {
-      w.vib[k] = iv[k] < 0 ? 0.0 : v[static_cast<std::size_t>(iv[k])];
-      if (w.vib[k] < 0) {
-        err = where + "a vibration level is negative";
-        return false;
-      }
-    }
+    for (int k = 0; k < 3; ++k) w.vib[k] = iv[k] < 0 ? 0.0 : v[static_cast<std::size_t>(iv[k])];
     w.temp = iT < 0 ? 22.0 : v[static_cast<std::size_t>(iT)];
-    if (w.temp < -273.15) {
-      err = where + "temperature below absolute zero";
-      return false;
-    }
-    if (!rows.empty() && !(w.t > rows.back().t)) {
-      err = where + "t_s does not increase";
-      return false;
-    }
     rows.push_back(w);
   }
   set(std::move(rows));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "input_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -172,6 +173,7 @@ bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &
     err = name + ":" + std::to_string(ln) + ": " + why;
     return false;
   };
+  if (!check_config_text(text, name, err)) return false;
   while (std::getline(in, line)) {
     ++ln;
     std::size_t hash = line.find('#');
@@ -208,7 +210,9 @@ bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &
     const key_def *kd = nullptr;
     for (const key_def &d : keys)
       if (d.key == key) kd = &d;
-    if (!kd) return fail("unknown key '" + key + "'");
+    if (!kd)
+      return fail("unknown key '" + key + "' (the keys: docs/formats.md, or `borenav simulate "
+                  "--imu ln200 --print-imu`)");
     if (kd->kind == 's') {
       if (val == "on") *kd->sw = true;
       else if (val == "off") *kd->sw = false;
@@ -250,6 +254,10 @@ bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &
     if (key == "vib.band_hz" && !(s.vib_band_hz[0] < s.vib_band_hz[1]))
       return fail("'vib.band_hz': the low edge must be below the high edge");
   }
+  if (!any_key) {
+    ln = 0;
+    return fail("no keys (an empty specification; --imu ideal is the error-free IMU)");
+  }
   s.name = name;
   spec = s;
   return true;
@@ -258,14 +266,13 @@ bool imu_spec_parse(const std::string &text, const std::string &name, imu_spec &
 bool imu_spec_load(const std::string &name_or_path, imu_spec &spec, std::string &err)
 {
   if (imu_spec_builtin(name_or_path, spec)) return true;
-  std::ifstream f(name_or_path, std::ios::binary);
-  if (!f) {
-    err = name_or_path + ":0: cannot open (not ideal, ln200 or a readable file)";
+  std::string text;
+  if (!read_config_file(name_or_path, text, err)) {
+    if (err.find("cannot open") != std::string::npos)
+      err = name_or_path + ":0: cannot open (not ideal, ln200 or a readable file)";
     return false;
   }
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return imu_spec_parse(ss.str(), name_or_path, spec, err);
+  return imu_spec_parse(text, name_or_path, spec, err);
 }
 
 imu_noise_si imu_spec_noise_si(const imu_spec &spec)
@@ -315,6 +322,25 @@ std::string imu_spec_format(const imu_spec &spec)
     out += "\n";
   }
   return out;
+}
+
+void imu_spec_log_limits(const imu_spec &spec, const std::string &name, ln200_options &lo)
+{
+  const double d2r = 3.14159265358979323846 / 180.0, g0 = 9.80665;
+  auto top = [](const imu_triad_spec &t) {
+    return t.range_on ? std::fmax(t.range[0], std::fmax(t.range[1], t.range[2])) : 0.0;
+  };
+  const double rg = top(spec.gyro), ra = top(spec.accel);
+  lo.max_rate_rps = rg > 0.0 ? kLogLimitMargin * rg * d2r +
+                                   (spec.spike_on ? spec.spike_gyro_dps * d2r : 0.0)
+                             : 0.0;
+  lo.max_accel_mps2 = ra > 0.0 ? kLogLimitMargin * ra * g0 +
+                                     (spec.spike_on ? spec.spike_accel_mps2 : 0.0)
+                               : 0.0;
+  char note[200];
+  std::snprintf(note, sizeof note, "%g x the --imu %s range of %g deg/s, %g g%s", kLogLimitMargin,
+                name.c_str(), rg, ra, spec.spike_on ? ", plus its spike amplitude" : "");
+  lo.limit_note = note;
 }
 
 }  // namespace bn

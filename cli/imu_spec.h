@@ -17,6 +17,8 @@
 
 #include <string>
 
+#include "ln200_log.h"
+
 namespace bn {
 
 // Terms of one triad.  Units: gyro in deg/h (rates), deg/sqrt(h) (ARW),
@@ -117,6 +119,14 @@ imu_noise_si imu_spec_noise_si(const imu_spec &spec);
 // Writes the spec as a file that imu_spec_parse reads back to the same values
 // (every key; each number in the shortest form that reads back exactly).
 std::string imu_spec_format(const imu_spec &spec);
+
+// The magnitude limits of a log read with this spec (docs/formats.md, "What
+// the readers accept and refuse"): kLogLimitMargin times the sensor's range
+// (the largest axis), plus the board's spike amplitude when spikes are on;
+// no limit for a triad whose range is off or 0 (e.g. `ideal`).  name: how
+// the spec was given (for the message).
+constexpr double kLogLimitMargin = 2.0;
+void imu_spec_log_limits(const imu_spec &spec, const std::string &name, ln200_options &lo);
 
 }  // namespace bn
 #endif

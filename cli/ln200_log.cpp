@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
@@ -31,6 +32,14 @@ std::string shortest(double v)
   char tmp[64];
   auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
   return std::string(tmp, r.ptr);
+}
+
+// A limit for messages: 4 significant digits.
+std::string four_digits(double v)
+{
+  char tmp[32];
+  std::snprintf(tmp, sizeof tmp, "%.4g", v);
+  return tmp;
 }
 
 // Exact parse of [b, e) (a whole token).  0 = ok, 1 = not a number,
@@ -73,12 +82,90 @@ std::string ln200_reader::where(long line) const
   return name_ + ":" + std::to_string(line) + ": ";
 }
 
+const char *bad_line_name(bad_line k)
+{
+  switch (k) {
+    case bad_line::none: return "none";
+    case bad_line::columns: return "wrong column count";
+    case bad_line::not_number: return "not a number";
+    case bad_line::not_finite: return "NaN or Inf";
+    case bad_line::too_large: return "absurd magnitude";
+    case bad_line::too_long: return "line too long";
+    case bad_line::control: return "control character";
+    case bad_line::time_order: return "time not increasing";
+    case bad_line::read_error: return "read error";
+  }
+  return "?";
+}
+
+long ln200_reader::skipped_total() const
+{
+  long n = 0;
+  for (long k : n_skipped_) n += k;
+  return n;
+}
+
+// A bad line of class k (err already set): skipped and counted (2) or the
+// end of the read (-1).
+int ln200_reader::bad(bad_line k)
+{
+  last_bad_ = k;
+  if (opt_.on_bad_skip && k != bad_line::read_error) {
+    const int i = static_cast<int>(k);
+    if (n_skipped_[i]++ == 0) first_skip_[i] = line_;
+    ++slots_;
+    return 2;
+  }
+  if (k == bad_line::read_error)
+    read_failed_ = true;
+  else
+    rejected_line_ = line_;
+  return -1;
+}
+
+std::string ln200_reader::summary() const
+{
+  const long skip = skipped_total();
+  std::string s = name_ + ": " + std::to_string(line_) + " lines = " +
+                  std::to_string(n_samples_) + " samples used + " + std::to_string(n_comment_) +
+                  " comment/blank + " + std::to_string(skip) + " skipped";
+  if (skip) {
+    s += " (";
+    bool first = true;
+    for (int k = 1; k < kBadLineClasses; ++k) {
+      if (!n_skipped_[k]) continue;
+      if (!first) s += ", ";
+      first = false;
+      s += std::to_string(n_skipped_[k]) + " " + bad_line_name(static_cast<bad_line>(k)) +
+           " from line " + std::to_string(first_skip_[k]);
+    }
+    s += ")";
+  }
+  s += " + " + std::string(rejected_line_ ? "1" : "0") + " rejected";
+  if (read_failed_)
+    s += "; read error after line " + std::to_string(line_);
+  else if (!done_)
+    s += "; lines after line " + std::to_string(line_) + " not read";
+  return s;
+}
+
 // The next raw line [b, e) without its '\n'.  False at the end of input or
-// on error (err set).  Lines live in buf_ until the next call.
+// on error (err set; last_bad_ says which).  Lines live in buf_ until the
+// next call.  A line longer than kMaxLineBytes is an error; its rest is
+// dropped up to its '\n', so a skipping caller reads on after it.
 bool ln200_reader::next_line(const char *&b, const char *&e, std::string &err)
 {
   for (;;) {
-    if (pos_ < end_) {
+    if (discard_ && pos_ < end_) {
+      const void *nl = std::memchr(buf_.data() + pos_, '\n', end_ - pos_);
+      if (nl) {
+        pos_ = static_cast<std::size_t>(static_cast<const char *>(nl) - buf_.data()) + 1;
+        discard_ = false;
+      } else {
+        pos_ = end_;
+      }
+    }
+    if (!discard_ && pos_ < end_) {
       const char *s = buf_.data() + pos_;
       const void *nl = std::memchr(s, '\n', end_ - pos_);
       if (nl) {
@@ -99,9 +186,14 @@ bool ln200_reader::next_line(const char *&b, const char *&e, std::string &err)
       return false;
     }
     // need more input: move the partial line to the front and refill
-    std::size_t keep = end_ - pos_;
+    std::size_t keep = discard_ ? 0 : end_ - pos_;
     if (keep == buf_.size()) {
-      err = where(line_ + 1) + "line longer than " + std::to_string(buf_.size()) + " characters";
+      ++line_;
+      err = where(line_) + "line longer than " + std::to_string(kMaxLineBytes) +
+            " bytes (the limit; not cut, not read)";
+      last_bad_ = bad_line::too_long;
+      discard_ = true;
+      pos_ = end_ = 0;
       return false;
     }
     if (keep && pos_) std::memmove(buf_.data(), buf_.data() + pos_, keep);
@@ -112,6 +204,7 @@ bool ln200_reader::next_line(const char *&b, const char *&e, std::string &err)
     if (got == 0) {
       if (std::ferror(f_)) {
         err = where(line_ + 1) + "read error: " + std::strerror(errno);
+        last_bad_ = bad_line::read_error;
         return false;
       }
       eof_ = true;
@@ -124,49 +217,73 @@ int ln200_reader::next(ln200_record &r, std::string &err)
   const char *b, *e;
   const int ncol = opt_.time_column ? 7 : 6;
   const char *const *names = opt_.increments ? kIncNames : kRateNames;
+  auto col_name = [&](int n) -> std::string {
+    return "column " + std::to_string(n + 1) + " (" +
+           ((opt_.time_column && n == 0) ? "t_s" : names[n - (opt_.time_column ? 1 : 0)]) + ")";
+  };
   for (;;) {
-    if (!next_line(b, e, err)) return err.empty() ? 0 : -1;
+    err.clear();
+    last_bad_ = bad_line::none;
+    if (!next_line(b, e, err)) {
+      if (err.empty()) {
+        done_ = true;
+        return 0;
+      }
+      return bad(last_bad_);
+    }
+    if (const char *c = find_control(b, e)) {
+      err = where(line_) + control_reason(b, c);
+      return bad(bad_line::control);
+    }
     const char *p = b;
     while (p < e && is_blank(*p)) ++p;
-    if (p == e || *p == '#') continue;  // blank or comment line
+    if (p == e || *p == '#') {  // blank or comment line
+      ++n_comment_;
+      continue;
+    }
 
     double v[7];
     int n = 0;
+    int kind = 0, which = 0;  // the first bad number: parse_number's code, column
+    const char *bad_b = nullptr, *bad_e = nullptr;
     while (p < e) {
       const char *t = p;
       while (p < e && !is_blank(*p)) ++p;
-      if (n < ncol) {
-        int rc = parse_number(t, p, v[n]);
-        if (rc) {
-          std::string col = "column " + std::to_string(n + 1) + " (";
-          col += (opt_.time_column && n == 0) ? "t_s" : names[n - (opt_.time_column ? 1 : 0)];
-          col += "): ";
-          err = where(line_) + col + quote(t, p) +
-                (rc == 1   ? " is not a number"
-                 : rc == 2 ? " is not finite (NaN or Inf)"
-                           : " is beyond the range of a double");
-          return -1;
+      if (n < ncol && !kind) {
+        kind = parse_number(t, p, v[n]);
+        if (kind) {
+          bad_b = t;
+          bad_e = p;
+          which = n;
         }
       }
       ++n;
       while (p < e && is_blank(*p)) ++p;
     }
+    if (kind) {
+      err = where(line_) + col_name(which) + ": " + quote(bad_b, bad_e) +
+            (kind == 1   ? " is not a number"
+             : kind == 2 ? " is not finite (NaN or Inf)"
+                         : " is beyond the range of a double");
+      return bad(kind == 1 ? bad_line::not_number
+                 : kind == 2 ? bad_line::not_finite
+                             : bad_line::too_large);
+    }
     if (n != ncol) {
       err = where(line_) + "expected " + std::to_string(ncol) + " numbers (" +
             (opt_.time_column ? "t_s " : "") + names[0] + " " + names[1] + " " + names[2] + " " +
             names[3] + " " + names[4] + " " + names[5] + "), found " + std::to_string(n);
-      return -1;
+      return bad(bad_line::columns);
     }
 
     const double *x = v;
     double dt = dt_nom_;
     double t;
+    const long slot = slots_ + 1;
     if (opt_.time_column) {
       t = v[0];
       x = v + 1;
-      if (n_samples_ == 0) {
-        t_start_ = t - dt_nom_;
-      } else {
+      if (n_samples_ > 0) {
         if (!(t > t_prev_)) {
           std::string m = "time t_s = " + shortest(t) + " does not increase (" +
                           (t == t_prev_ ? "repeats line " + std::to_string(line_prev_)
@@ -174,18 +291,37 @@ int ln200_reader::next(ln200_record &r, std::string &err)
                                               shortest(t_prev_)) +
                           ")";
           err = where(line_) + m;
-          return -1;
+          return bad(bad_line::time_order);
         }
         dt = t - t_prev_;
       }
     } else {
-      t = static_cast<double>(n_samples_ + 1) / opt_.rate_hz;
+      // line k of data covers ((k-1)/rate, k/rate]; a skipped line's
+      // interval joins the next sample's (slot - slot_prev intervals)
+      t = static_cast<double>(slot) / opt_.rate_hz;
+      if (slot - slot_prev_ > 1) dt = static_cast<double>(slot - slot_prev_) * dt_nom_;
     }
 
+    // the sensor's limits, on the rate (the increment over its interval)
+    for (int i = 0; i < 6; ++i) {
+      const double lim = i < 3 ? opt_.max_rate_rps : opt_.max_accel_mps2;
+      if (!(lim > 0.0)) continue;
+      const double rate = opt_.increments ? x[i] / dt : x[i];
+      if (std::fabs(rate) > lim) {
+        err = where(line_) + col_name(i + (opt_.time_column ? 1 : 0)) + ": " + shortest(x[i]) +
+              (opt_.increments ? " over " + shortest(dt) + " s is " + shortest(rate) : std::string()) +
+              (i < 3 ? " rad/s" : " m/s^2") + " is beyond the sensor's limit of " + four_digits(lim) +
+              (i < 3 ? " rad/s" : " m/s^2") +
+              (opt_.limit_note.empty() ? std::string() : " (" + opt_.limit_note + ")");
+        return bad(bad_line::too_large);
+      }
+    }
+
+    if (opt_.time_column && n_samples_ == 0) t_start_ = t - dt_nom_;
     r.line_no = line_;
     r.t_s = t;
     r.dt_s = dt;
-    r.gap = opt_.time_column && n_samples_ > 0 && dt > 1.5 * dt_nom_;
+    r.gap = n_samples_ > 0 ? dt > 1.5 * dt_nom_ : (!opt_.time_column && slot > 1);
     for (int i = 0; i < 6; ++i) r.raw[i] = x[i];
     // rate form: the interval average times the interval is the exact increment
     const double scale = opt_.increments ? 1.0 : dt;
@@ -196,6 +332,8 @@ int ln200_reader::next(ln200_record &r, std::string &err)
     }
     t_prev_ = t;
     line_prev_ = line_;
+    slots_ = slot;
+    slot_prev_ = slot;
     ++n_samples_;
     if (r.gap) ++n_gaps_;
     return 1;

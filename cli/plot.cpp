@@ -15,6 +15,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include "commands.h"
+#include "option_check.h"
 #include "plot_math.h"
 #include "svg.h"
 #include "table_io.h"
@@ -163,8 +164,8 @@ int parse_options(int argc, char **argv, options &o)
     } else if (a == "--labels") {
       o.labels = split(v, ',');
     } else if (a == "--vs-azimuth") {
-      if (!num(v, o.vs_az_deg) || o.vs_az_deg < -360 || o.vs_az_deg > 360)
-        return usage_error("--vs-azimuth: '" + v + "' is not a number in [-360, 360] deg");
+      std::string nerr;
+      if (!number_in(a, v, -360, false, 360, false, "deg", o.vs_az_deg, nerr)) return usage_error(nerr);
     } else if (a == "--x") {
       if (v != "t_s" && v != "md_m") return usage_error("--x: '" + v + "': the valid values are t_s, md_m");
       o.x = v;
@@ -175,8 +176,8 @@ int parse_options(int argc, char **argv, options &o)
       o.ellipses = static_cast<long>(n);
       o.have_ellipses = true;
     } else if (a == "--ellipse-scale") {
-      if (!num(v, o.ellipse_scale) || !(o.ellipse_scale > 0) || o.ellipse_scale > 1e6)
-        return usage_error("--ellipse-scale: '" + v + "' is not a number in (0, 1e6]");
+      std::string nerr;
+      if (!number_in(a, v, 0, true, 1e6, false, "", o.ellipse_scale, nerr)) return usage_error(nerr);
     } else if (a == "--title") {
       o.title = v;
     } else if (a == "--size") {

@@ -19,6 +19,7 @@
 #include "frontend.h"
 #include "ln200_log.h"
 #include "local_frame.h"
+#include "option_check.h"
 #include "postprocess.h"
 #include "progress.h"
 #include "stations.h"
@@ -52,6 +53,12 @@ const char *const kHelp =
     "                      over the whole gap)\n"
     "  --increments        the six numbers are increments (rad, m/s per sample),\n"
     "                      not interval-averaged rates (rad/s, m/s^2)\n"
+    "  --on-bad-line error|skip  a bad log line (docs/formats.md) stops the run\n"
+    "                      (error, the default) or is skipped, warned about (the\n"
+    "                      first 10) and counted by its class; a skipped line's\n"
+    "                      interval joins the next sample's (a gap).  At the end\n"
+    "                      a summary on stderr accounts for every line of the log\n"
+    "                      (with --quiet only when a line was skipped or rejected)\n"
     "  --hold-height       hold the height at --height and the up velocity at 0\n"
     "                      (the thesis's pipe-length aiding; keeps the unstable\n"
     "                      vertical channel bounded)\n"
@@ -153,6 +160,7 @@ struct options {
   bool have_rate = false, have_lat = false, have_lon = false, have_h = false, have_att = false;
   bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
   bool time_column = false, increments = false;
+  bool skip_bad = false;  // --on-bad-line skip
   std::string out;  // empty or "-": stdout
   frontend_options fe;  // calibration, low-pass, alignment, FLP (frontend.h)
   bool have_flp_mu = false;
@@ -180,26 +188,6 @@ int usage_error(const std::string &msg)
   std::fprintf(stderr, "borenav replay: %s\n%s(borenav replay --help for the options)\n",
                msg.c_str(), kUsage);
   return EXIT_USAGE;
-}
-
-// One numeric option value, exactly parsed and range-checked.  The range is
-// [lo, hi] with open ends where lo_open / hi_open.
-bool number_in(const std::string &opt, const std::string &text, double lo, bool lo_open,
-               double hi, bool hi_open, const char *unit, double &v, std::string &err)
-{
-  if (!parse_double(text.data(), text.data() + text.size(), v)) {
-    err = opt + ": '" + text + "' is not a finite number";
-    return false;
-  }
-  bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  if (!ok) {
-    char range[128];
-    std::snprintf(range, sizeof range, "%s%g, %g%s %s", lo_open ? "(" : "[", lo, hi,
-                  hi_open ? ")" : "]", unit);
-    err = opt + ": " + text + " is out of the valid range " + range;
-    return false;
-  }
-  return true;
 }
 
 // A comma-separated list of exactly n finite numbers.
@@ -403,6 +391,13 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.time_column);
     } else if (a == "--increments") {
       ok = flag(o.increments);
+    } else if (a == "--on-bad-line") {
+      ok = value(v);
+      if (ok && v != "error" && v != "skip") {
+        err = "--on-bad-line: '" + v + "' is not error or skip";
+        ok = false;
+      }
+      o.skip_bad = ok && v == "skip";
     } else if (a == "--quiet") {
       ok = flag(o.quiet);
     } else if (a == "-" || a[0] != '-') {
@@ -459,6 +454,13 @@ int parse_options(int argc, char **argv, options &o)
     }
   }
   return -1;
+}
+
+// The exit code of a file that could not be read: 3 when it cannot be
+// opened (I/O), else 1 (bad data), as docs/cli.md's table.
+int data_or_io(const std::string &err)
+{
+  return err.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
 }
 
 const char *status_name(bn_status s)
@@ -594,17 +596,17 @@ int cmd_replay(int argc, char **argv)
 
   bn_nav_cfg ncfg = bn_nav_cfg_default(static_cast<bn_real>(o.rate_hz));
   ncfg.mech = cfg;
+  imu_spec spec;  // --imu: the filter's noise model and the log's limits
   {
     // The filter's noise model from the IMU specification (the simulator's
     // file format, docs/formats.md): white noise as given; each bias is one
     // first-order Gauss-Markov state whose sigma covers the turn-on bias and
     // the in-run instability together (root sum of squares) with the
     // instability's correlation time (1 h when the spec has none).
-    imu_spec spec;
     std::string ierr;
     if (!imu_spec_load(o.imu, spec, ierr)) {
       std::fprintf(stderr, "%s\n", ierr.c_str());
-      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+      return data_or_io(ierr);
     }
     imu_noise_si ns = imu_spec_noise_si(spec);
     bn_ekf_cfg &e = ncfg.ekf;
@@ -651,37 +653,40 @@ int cmd_replay(int argc, char **argv)
   std::string aid_err;
   if (use_schedule && !schedule.load(o.zupt, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
   if (!o.height_aid.empty() && !height.load(o.height_aid, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
 
   depth_log depth;
   if (!o.depth.empty() && !depth.load(o.depth, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
   std::vector<double> station_md;  // --stations FILE
   if (!o.stations.empty() && o.stations != "auto") {
     table t;
     if (!read_table(o.stations, t, aid_err)) {
       std::fprintf(stderr, "%s\n", aid_err.c_str());
-      return EXIT_DATA;
+      return data_or_io(aid_err);
     }
     int c = t.col("md_m");
     if (c < 0) {
-      std::fprintf(stderr, "%s:1: needs the column md_m\n", o.stations.c_str());
+      std::fprintf(stderr, "%s:%ld: needs the column md_m\n", o.stations.c_str(), t.header_line);
       return EXIT_DATA;
     }
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      if (!station_md.empty() && !(t.rows[i][static_cast<std::size_t>(c)] > station_md.back())) {
-        std::fprintf(stderr, "%s:%ld: station depths must increase\n", o.stations.c_str(), t.line_no[i]);
-        return EXIT_DATA;
-      }
-      station_md.push_back(t.rows[i][static_cast<std::size_t>(c)]);
+    // the depth log's limits (aiding.h); station depths must increase
+    if (t.rows.empty()) {
+      std::fprintf(stderr, "%s:%ld: no station depths (no data rows)\n", o.stations.c_str(), t.header_line);
+      return EXIT_DATA;
     }
+    if (!column_in_range(t, c, kMinMd_m, kMaxMd_m, "m", aid_err) || !column_increases(t, c, aid_err)) {
+      std::fprintf(stderr, "%s\n", aid_err.c_str());
+      return EXIT_DATA;
+    }
+    for (std::size_t i = 0; i < t.rows.size(); ++i) station_md.push_back(t.rows[i][static_cast<std::size_t>(c)]);
   }
   bn_survey_tool tool;
   {
@@ -706,15 +711,33 @@ int cmd_replay(int argc, char **argv)
   lo.rate_hz = o.rate_hz;
   lo.time_column = o.time_column;
   lo.increments = o.increments;
+  lo.on_bad_skip = o.skip_bad;
+  imu_spec_log_limits(spec, o.imu, lo);
   ln200_reader reader(in, o.log, lo);
 
   // Read the first sample before creating the output: a log that is bad
   // from its first line leaves no output behind.
   ln200_record rec;
   std::string err;
-  int got = reader.next(rec, err);
+  const long kMaxSkipWarnings = 10;
+  auto read_next = [&]() -> int {
+    int g;
+    while ((g = reader.next(rec, err)) == 2)
+      if (reader.skipped_total() <= kMaxSkipWarnings)
+        std::fprintf(stderr, "%s (line skipped)\n", err.c_str());
+    return g;
+  };
+  int got = read_next();
+  bool summarised = false;
   auto close_in = [&] {
+    if (summarised) return;
+    summarised = true;
     if (in != stdin) std::fclose(in);
+    // every line of the log accounted for; with --quiet only when a line
+    // was skipped or rejected
+    if (!o.quiet || reader.skipped_total() > 0 || reader.rejected_line() > 0)
+      std::fprintf(stderr, "borenav replay: input %s%s\n", reader.summary().c_str(),
+                   reader.skipped_total() > kMaxSkipWarnings ? " (the first 10 skipped lines shown)" : "");
   };
   if (got < 0) {
     std::fprintf(stderr, "%s\n", err.c_str());
@@ -766,7 +789,7 @@ int cmd_replay(int argc, char **argv)
       }
       fe.add_alignment_sample(rec.s);
       t_first = rec.t_s;
-      got = reader.next(rec, err);
+      got = read_next();
       if (fe.alignment_window_full()) break;
     }
     if (got < 0) {
@@ -993,7 +1016,7 @@ int cmd_replay(int argc, char **argv)
       }
       ++n_rows;
     }
-    got = reader.next(rec, err);
+    got = read_next();
   }
   if (got < 0) {
     std::fprintf(stderr, "%s\n", err.c_str());

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "input_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -39,6 +40,15 @@ std::vector<std::string> split_commas(const std::string &v)
   if (!v.empty() && v.back() == ',') out.push_back("");
   return out;
 }
+
+// Every key of the format (docs/formats.md, "Scenario"), for the message
+// that refuses an unknown one.
+const char *const kKeyList =
+    "name, lat_deg, lon_deg, h_m, rate_hz, log_rate_hz, attitude_deg, lever_arm_m, "
+    "tool_axis_b, toolface_ref_b, gtf_deg, vertical_ref_azi_deg, duration_s, plan, station, "
+    "hold, rotate, spin, drill, rpm, rpm_ramp_s, index_deg, index_rate_dps, index_ramp_s, "
+    "rotate_ramp_s, rop_mph, rop_ramp_s, stand_m, first_connection_m, connections_m, "
+    "connection_s";
 
 class parser {
  public:
@@ -218,7 +228,7 @@ bool parser::global(const entry &e)
     }
     return true;
   }
-  return fail(e.line, "unknown key '" + k + "'");
+  return fail(e.line, "unknown key '" + k + "' (valid: " + kKeyList + ")");
 }
 
 void parser::stretch(double md_to)
@@ -405,6 +415,7 @@ bool parser::step(const entry &e)
 
 bool parser::run(const std::string &text)
 {
+  if (!check_config_text(text, where_, err_)) return false;
   // pass 1: lines into entries
   std::vector<entry> ents;
   std::istringstream is(text);
@@ -496,21 +507,8 @@ bool parse_scenario(const std::string &text, const std::string &where, const std
 
 bool load_scenario(const std::string &path, scenario &sc, std::string &err)
 {
-  std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    err = path + ":0: cannot open";
-    return false;
-  }
   std::string text;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  if (bad) {
-    err = path + ":0: read error";
-    return false;
-  }
+  if (!read_config_file(path, text, err)) return false;
   std::size_t slash = path.find_last_of('/');
   std::string base = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
   return parse_scenario(text, path, base, sc, err);

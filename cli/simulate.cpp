@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "imu_conditions.h"
 #include "imu_model.h"
+#include "option_check.h"
 #include "scenario.h"
 #include "sim_sensor.h"
 #include "table_io.h"
@@ -106,11 +107,6 @@ struct output {
   }
 };
 
-bool parse_pos(const char *s, double &v)
-{
-  return parse_double(s, s + std::strlen(s), v) && v > 0.0;
-}
-
 // n such that a / b = n (integer within 1e-9), or 0
 long ratio(double a, double b)
 {
@@ -120,8 +116,13 @@ long ratio(double a, double b)
 
 }  // namespace
 
-int cmd_simulate(int argc, char **argv)
+int cmd_simulate(int argc_in, char **argv_in)
 {
+  // --name=value as --name value (option_check.h)
+  inline_args args(argc_in, argv_in, {"--help", "--list-presets", "--print-scenario", "--print-imu", "--time-column"});
+  if (!args.ok()) return args.refuse("simulate");
+  const int argc = args.argc();
+  char **argv = args.argv();
   std::string scen_path, preset, imu = "ideal", log_path, truth_path, depth_path, form;
   std::string cond_path;
   unsigned long long seed = 1;
@@ -156,9 +157,9 @@ int cmd_simulate(int argc, char **argv)
       if (!(v = val(a.c_str()))) return EXIT_USAGE;
       double x = 0;
       bool num = a == "--rate" || a == "--truth-rate" || a == "--depth-rate";
-      if (num && !parse_pos(v, x)) {
-        std::fprintf(stderr, "borenav simulate: %s '%s': expected a positive number (Hz)\n",
-                     a.c_str(), v);
+      std::string nerr;
+      if (num && !number_in(a, v, 0, true, 1e5, false, "Hz", x, nerr)) {
+        std::fprintf(stderr, "borenav simulate: %s\n", nerr.c_str());
         return EXIT_USAGE;
       }
       if (a == "--preset") preset = v;

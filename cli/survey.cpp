@@ -12,6 +12,7 @@
 
 #include "borenav/bn_survey.h"
 #include "commands.h"
+#include "option_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -54,7 +55,6 @@ const char *const survey_help =
     "  is the tie-on (dls 0); each other row's dls is that of the course ending there.\n"
     "exit status: 0 success, 1 bad plan data, 2 bad usage, 3 I/O error.\n";
 
-bool parse_num(const std::string &s, double &v) { return parse_double(s.data(), s.data() + s.size(), v); }
 
 bool parse_units(const char *s, bool &feet)
 {
@@ -76,8 +76,13 @@ const char *status_reason(bn_status st)
 
 }  // namespace
 
-int cmd_survey(int argc, char **argv)
+int cmd_survey(int argc_in, char **argv_in)
 {
+  // --name=value as --name value (option_check.h)
+  inline_args args(argc_in, argv_in, {"--help"});
+  if (!args.ok()) return args.refuse("survey");
+  const int argc = args.argc();
+  char **argv = args.argv();
   std::string plan, out = "-";
   bool feet = false, plan_feet = false, have_tie = false;
   double tie[6] = {0, 0, 0, 0, 0, 0};
@@ -114,16 +119,18 @@ int cmd_survey(int argc, char **argv)
         return EXIT_USAGE;
       }
       for (int k = 0; k < 6; ++k) tie[k] = vals[static_cast<std::size_t>(k)];
-      if (tie[1] < 0.0 || tie[1] > 180.0) {
-        std::fprintf(stderr, "borenav survey: --tie-on: inclination %g outside 0..180 deg\n", tie[1]);
+      if (tie[1] < 0.0 || tie[1] > 180.0 || tie[2] < 0.0 || tie[2] >= 360.0) {
+        std::fprintf(stderr, "borenav survey: --tie-on: inclination %g, azimuth %g: the valid "
+                     "ranges are [0, 180] deg and [0, 360) deg\n", tie[1], tie[2]);
         return EXIT_USAGE;
       }
       have_tie = true;
     } else if (a == "--vs-azimuth") {
       const char *v = need("--vs-azimuth");
       if (!v) return EXIT_USAGE;
-      if (!parse_num(v, vs_az_deg)) {
-        std::fprintf(stderr, "borenav survey: --vs-azimuth '%s' is not a finite number\n", v);
+      std::string nerr;
+      if (!number_in("--vs-azimuth", v, -360, false, 360, false, "deg", vs_az_deg, nerr)) {
+        std::fprintf(stderr, "borenav survey: %s\n", nerr.c_str());
         return EXIT_USAGE;
       }
     } else if (a == "--units" || a == "--plan-units") {

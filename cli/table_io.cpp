@@ -7,6 +7,8 @@
 #include <cstring>
 #include <system_error>
 
+#include "input_check.h"
+
 namespace bn {
 
 int table::col(const std::string &name) const
@@ -44,8 +46,20 @@ bool parse_csv_numbers(const char *line, std::size_t len, long ncols,
     if (!parse_double(p, ce, v)) {
       const char *b = p, *e = ce;
       trim(b, e);
-      reason = "column " + std::to_string(out.size() + 1) + ": '" + std::string(b, e) +
-               "' is not a finite number";
+      std::string cell(b, e);
+      if (cell.size() > 40) cell = cell.substr(0, 37) + "...";
+      // tell NaN/Inf (a number, not finite) from text
+      bool nonfinite = false;
+      if (b < e) {
+        const char *q = (*b == '+') ? b + 1 : b;
+        double x;
+        auto r = std::from_chars(q, e, x, std::chars_format::general);
+        nonfinite = r.ec == std::errc() && r.ptr == e && !std::isfinite(x);
+      }
+      reason = "column " + std::to_string(out.size() + 1) + ": '" + cell + "' " +
+               (b == e ? "is empty, not a number"
+                : nonfinite ? "is not finite (NaN or Inf)"
+                            : "is not a finite number");
       return false;
     }
     out.push_back(v);
@@ -85,12 +99,30 @@ bool read_table(const std::string &path, table &t, std::string &err)
   bool eof = false;
   while (ok && !eof) {
     line.clear();
-    while ((ch = std::fgetc(f)) != EOF && ch != '\n') line.push_back(static_cast<char>(ch));
+    bool too_long = false;
+    while ((ch = std::fgetc(f)) != EOF && ch != '\n') {
+      if (line.size() == kMaxLineBytes) {
+        too_long = true;
+        break;
+      }
+      line.push_back(static_cast<char>(ch));
+    }
     if (ch == EOF) {
       eof = true;
       if (line.empty()) break;
     }
     ++ln;
+    if (too_long) {
+      err = path + ":" + std::to_string(ln) + ": line longer than " +
+            std::to_string(kMaxLineBytes) + " bytes (the limit; not cut, not read)";
+      ok = false;
+      break;
+    }
+    if (const char *c = find_control(line.data(), line.data() + line.size())) {
+      err = path + ":" + std::to_string(ln) + ": " + control_reason(line.data(), c);
+      ok = false;
+      break;
+    }
     if (skip_line(line)) continue;
     if (!have_header) {
       const char *p = line.data(), *end = p + line.size();
@@ -103,7 +135,14 @@ bool read_table(const std::string &path, table &t, std::string &err)
           ok = false;
           break;
         }
-        t.cols.emplace_back(b, e);
+        std::string name(b, e);
+        for (const std::string &prev : t.cols)
+          if (prev == name) {
+            err = path + ":" + std::to_string(ln) + ": column '" + name + "' appears twice in the header";
+            ok = false;
+          }
+        if (!ok) break;
+        t.cols.push_back(name);
         if (!c) break;
         p = c + 1;
       }
@@ -120,12 +159,59 @@ bool read_table(const std::string &path, table &t, std::string &err)
     t.rows.push_back(vals);
     t.line_no.push_back(ln);
   }
+  const bool read_err = std::ferror(f) != 0;
   if (f != stdin) std::fclose(f);
+  if (ok && read_err) {
+    err = path + ":" + std::to_string(ln + 1) + ": read error";
+    ok = false;
+  }
   if (ok && !have_header) {
     err = path + ":" + std::to_string(ln) + ": no header line (empty file)";
     ok = false;
   }
   return ok;
+}
+
+std::string row_where(const table &t, std::size_t r)
+{
+  const long ln = r < t.line_no.size() ? t.line_no[r] : t.header_line;
+  return t.path + ":" + std::to_string(ln) + ": ";
+}
+
+static std::string shortest(double v)
+{
+  char tmp[64];
+  auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
+  return std::string(tmp, r.ptr);
+}
+
+bool column_in_range(const table &t, int c, double lo, double hi, const char *unit,
+                     std::string &err)
+{
+  const std::size_t k = static_cast<std::size_t>(c);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double v = t.rows[r][k];
+    if (v >= lo && v <= hi) continue;
+    err = row_where(t, r) + t.cols[k] + " = " + shortest(v) + " is outside the valid range [" +
+          shortest(lo) + ", " + shortest(hi) + "] " + unit;
+    return false;
+  }
+  return true;
+}
+
+bool column_increases(const table &t, int c, std::string &err)
+{
+  const std::size_t k = static_cast<std::size_t>(c);
+  for (std::size_t r = 1; r < t.rows.size(); ++r) {
+    const double a = t.rows[r - 1][k], b = t.rows[r][k];
+    if (b > a) continue;
+    err = row_where(t, r) + t.cols[k] + " = " + shortest(b) + " does not increase (" +
+          (a == b ? "repeats line " + std::to_string(t.line_no[r - 1])
+                  : "line " + std::to_string(t.line_no[r - 1]) + " has " + shortest(a)) +
+          ")";
+    return false;
+  }
+  return true;
 }
 
 table_writer::table_writer(std::FILE *f, std::vector<column> cols) : f_(f), cols_(std::move(cols)) {}

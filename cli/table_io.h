@@ -2,7 +2,11 @@
 // a header line of column names (units in the names: t_s, md_m, inc_deg),
 // comma-separated numeric rows, '#' comment lines and blank lines skipped,
 // CRLF accepted.  Every cell is parsed exactly (std::from_chars) and must be a
-// finite number; a bad cell stops the read with "file:line: reason".
+// finite number; a bad cell stops the read with "file:line: reason", and so
+// do a line longer than kMaxLineBytes, a control character and a column name
+// given twice (docs/formats.md, "What the readers accept and refuse").  Each
+// user checks its own columns' order and ranges and refuses a table without
+// rows (aiding.cpp, stations, plot, survey).
 #ifndef BN_CLI_TABLE_IO_H
 #define BN_CLI_TABLE_IO_H
 
@@ -22,8 +26,19 @@ struct table {
 };
 
 // Read a whole table ("-" = stdin).  On failure returns false with err set to
-// "file:line: reason" (line 0 when the file cannot be opened or is empty).
+// "file:line: reason" (line 0 when the file cannot be opened).
 bool read_table(const std::string &path, table &t, std::string &err);
+
+// Checks of one column of a read table, for its users.  Each is false with
+// err = "file:line: reason" naming the first bad row.
+// Every value of column c lies in [lo, hi] (unit for the message).
+bool column_in_range(const table &t, int c, double lo, double hi, const char *unit,
+                     std::string &err);
+// Column c strictly increases from row to row ("repeats line N" or
+// "goes back: line N has X" otherwise).
+bool column_increases(const table &t, int c, std::string &err);
+// Where a table's row r is, "file:line: " ("stdin" for "-").
+std::string row_where(const table &t, std::size_t r);
 
 // Parse one CSV line into numbers; false with a reason when a cell is not a
 // finite number or the count differs from ncols (ncols < 0: any count).

@@ -24,9 +24,9 @@ bn_replay_expect(aided_schedule_reversed 1 "reversed\\.csv:3: t_end_s must be af
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/reversed.csv")
 bn_replay_expect(aided_schedule_columns 1 "nocols\\.csv:1: needs the columns t_start_s,t_end_s"
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/nocols.csv")
-bn_replay_expect(aided_schedule_missing 1 "no_such\\.csv:0: cannot open"
+bn_replay_expect(aided_schedule_missing 3 "no_such\\.csv:0: cannot open"
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/no_such.csv")
-bn_replay_expect(aided_height_backwards 1 "height_back\\.csv:4: t_s must increase"
+bn_replay_expect(aided_height_backwards 1 "height_back\\.csv:4: t_s = 5 does not increase \\(line 3 has 10\\)"
                  "${bn_sample_log}|${bn_start}|--height-aid|${bn_aid_dir}/height_back.csv")
 
 # the filter's columns follow the trajectory's, and the summary accounts for its updates

@@ -40,7 +40,7 @@ bn_habit(version RC 0 ARGS --version OUT_RE "^borenav [0-9]+\\.[0-9]+\\.[0-9]+")
 # BORENAV_PROGRESS=1, silenced by --quiet
 set(fin "100\\.0 %, 1500 samples, [0-9.]+ ([kM] )?samples/s, 0:[0-9][0-9] elapsed")
 bn_habit(progress_off_not_tty RC 0 ARGS replay ${bn_log} ${bn_st} -o ${bn_h}_a.csv
-         ERR_RE "^borenav replay: 1500 samples, 1501 rows written to [^\n]*\n$")
+         ERR_RE "^borenav replay: input [^\n]*\nborenav replay: 1500 samples, 1501 rows written to [^\n]*\n$")
 bn_habit(progress_forced RC 0 CMD ${CMAKE_COMMAND}
          ARGS -E env BORENAV_PROGRESS=1 $<TARGET_FILE:borenav_cli> replay ${bn_log} ${bn_st}
               -o ${bn_h}_b.csv ERR_RE "\rborenav replay: ${fin}")

@@ -20,7 +20,7 @@ bn_isim_expect(bad_spec 1 "bad_key\\.imu:3: unknown key 'gyro\\.arw'"
                "--preset|static|--imu|${bn_isim_dir}/bad_key.imu")
 bn_isim_expect(missing_spec 3 "nothere\\.imu:0: cannot open"
                "--preset|static|--imu|${bn_isim_dir}/nothere.imu")
-bn_isim_expect(bad_schedule 1 "bad_sched\\.csv:3: t_s does not increase"
+bn_isim_expect(bad_schedule 1 "bad_sched\\.csv:3: t_s = [^ ]* does not increase"
                "--preset|static|--imu|ln200|--conditions|${bn_isim_dir}/bad_sched.csv")
 bn_isim_expect(drops_need_time 2 "give --time-column"
                "--preset|rotary|--imu|${bn_isim_dir}/drops.imu")

@@ -70,8 +70,8 @@ int main()
     const char *name, *text, *want;
   } bads[] = {
       {"unknown", "t_s,vib_q_gpp\n0,1\n", "imu_conditions_unknown.csv:1: unknown column 'vib_q_gpp'"},
-      {"not", "t_s,vib_x_gpp\n0,1\n0,2\n", "imu_conditions_not.csv:3: t_s does not increase"},
-      {"neg", "t_s,vib_x_gpp\n0,1\n1,-2\n", "imu_conditions_neg.csv:3: a vibration level is negative"},
+      {"not", "t_s,vib_x_gpp\n0,1\n0,2\n", "imu_conditions_not.csv:3: t_s = 0 does not increase"},
+      {"neg", "t_s,vib_x_gpp\n0,1\n1,-2\n", "imu_conditions_neg.csv:3: vib_x_gpp = -2 is outside the valid range [0, 1000]"},
       {"not_t", "vib_x_gpp\n1\n", "imu_conditions_not_t.csv:1: no t_s column"},
   };
   for (const bad &b : bads) {

@@ -13,16 +13,9 @@
 
 #include "check.h"
 #include "ln200_log.h"
+#include "text_file.h"
 
 namespace {
-
-std::FILE *file_with(const std::string &text)
-{
-  std::FILE *f = std::tmpfile();
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::rewind(f);
-  return f;
-}
 
 struct outcome {
   std::vector<bn::ln200_record> recs;
@@ -44,8 +37,6 @@ outcome read_all(const std::string &text, double rate, bool time_col = false, bo
   std::fclose(f);
   return out;
 }
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // a bad line: the read stops with rc -1 and a message that starts with
 // "log.txt:LINE: " and contains what
