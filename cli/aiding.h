@@ -7,17 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "input_check.h"
+
 namespace bn {
 
 // Plausibility limits of the aiding tables (docs/formats.md, "What the
 // readers accept and refuse"): a value outside is a corrupt file, not a
-// measurement.  Time: 1e10 s (317 years) admits Unix-epoch time stamps.
-// Measured depth (depth log, station depths): the longest wells are about
+// measurement.  Time: kMaxAbsTime_s (input_check.h).  Measured depth (depth log, station depths): the longest wells are about
 // 12.3 km MD; 100 km is 8 times that, -1 km allows a datum above the rig
 // floor.  Height: the range of --height.  Depth speed: tripping runs below
 // 1 m/s and a falling string stays far below 20 m/s; a faster change of MD
 // between two rows is a corrupt row.
-constexpr double kMaxAbsTime_s = 1e10;
 constexpr double kMinMd_m = -1e3, kMaxMd_m = 1e5;
 constexpr double kMinH_m = -2e4, kMaxH_m = 1e5;
 constexpr double kMaxDepthSpeed_mps = 20.0;

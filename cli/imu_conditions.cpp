@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "input_check.h"
 #include "table_io.h"
 
 namespace bn {
@@ -26,14 +27,14 @@ bool imu_schedule::load(const std::string &path, std::string &err)
     return false;
   }
   // plausibility (docs/formats.md, "What the readers accept and refuse"):
-  // time within 1e10 s, vibration up to 1000 g peak-to-peak (beyond any
+  // time within kMaxAbsTime_s, vibration up to 1000 g peak-to-peak (beyond any
   // shock the sensor survives), temperature from -100 to 300 deg C (beyond
   // any well or test chamber)
   if (t.rows.empty()) {
     err = path + ":" + std::to_string(t.header_line) + ": no rows";
     return false;
   }
-  if (!column_in_range(t, it, -1e10, 1e10, "s", err) || !column_increases(t, it, err))
+  if (!column_in_range(t, it, -kMaxAbsTime_s, kMaxAbsTime_s, "s", err) || !column_increases(t, it, err))
     return false;
   for (int c : {ix, iy, iz})
     if (c >= 0 && !column_in_range(t, c, 0.0, 1000.0, "g peak-to-peak", err)) return false;

@@ -9,6 +9,10 @@
 
 namespace bn {
 
+// The largest |t_s| of any time in a log or table (s): 1e10 s (317 years)
+// admits Unix-epoch time stamps; more is a corrupt value.
+constexpr double kMaxAbsTime_s = 1e10;
+
 // The longest line any reader accepts (bytes, without its '\n'; a CR of a
 // CRLF line end counts).  A longer line is refused, never cut.
 constexpr std::size_t kMaxLineBytes = 65535;

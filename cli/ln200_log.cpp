@@ -283,6 +283,11 @@ int ln200_reader::next(ln200_record &r, std::string &err)
     if (opt_.time_column) {
       t = v[0];
       x = v + 1;
+      if (std::fabs(t) > kMaxAbsTime_s) {
+        err = where(line_) + "column 1 (t_s): " + shortest(t) + " s is beyond the limit of " +
+              four_digits(kMaxAbsTime_s) + " s";
+        return bad(bad_line::too_large);
+      }
       if (n_samples_ > 0) {
         if (!(t > t_prev_)) {
           std::string m = "time t_s = " + shortest(t) + " does not increase (" +

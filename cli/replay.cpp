@@ -112,7 +112,8 @@ const char *const kHelp =
     "  --borehole SIGMA    the borehole constraint: no velocity across the tool\n"
     "                      axis, 1-sigma SIGMA (m/s) for vibration and hole\n"
     "                      clearance, at every prediction\n"
-    "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes)\n"
+    "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes),\n"
+    "                      at most 1 m long\n"
     "  --stations auto|FILE  survey stations: one per stationary period (auto),\n"
     "                      or where MD first reaches each md_m of FILE\n"
     "  --survey-out FILE   the station listing CSV (formats.md)\n"
@@ -316,6 +317,13 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(v) && number_in(a, v, 0, true, 10, false, "m/s", o.borehole_sigma, err);
     } else if (a == "--lever-arm") {
       ok = value(v) && number_list(a, v, 3, o.lever, err);
+      // the offset from the spin axis inside a tool is centimetres; the
+      // scenario's limit (1 m) applies
+      const double r = std::sqrt(o.lever[0] * o.lever[0] + o.lever[1] * o.lever[1] + o.lever[2] * o.lever[2]);
+      if (ok && r > 1.0) {
+        err = "--lever-arm: |" + v + "| = " + std::to_string(r) + " m is out of the valid range [0, 1] m";
+        ok = false;
+      }
     } else if (a == "--stations") {
       ok = value(o.stations) && !o.stations.empty();
     } else if (a == "--survey-out") {

@@ -64,6 +64,8 @@ bn_rel(log_time_repeat 1 "time_repeat\\.log:3: time t_s = 2 does not increase \\
        "replay|${B}/time_repeat.log|${S}|--time-column")
 bn_rel(log_time_back 1 "time_back\\.log:3: time t_s = 1\\.5 does not increase \\(line 2 has 2\\)"
        "replay|${B}/time_back.log|${S}|--time-column")
+bn_rel(log_time_absurd 1 "time_absurd\\.log:2: column 1 \\(t_s\\): 2e\\+12 s is beyond the limit of 1e\\+10 s"
+       "replay|${B}/time_absurd.log|${S}|--time-column")
 # the summary after a stop accounts for the lines read
 bn_rel(log_summary_stop 1 "text\\.log: 4 lines = 2 samples used \\+ 1 comment/blank \\+ 0 skipped \\+ 1 rejected; lines after line 4 not read"
        "replay|${B}/text.log|${S}")
@@ -143,6 +145,7 @@ bn_rel(opt_replay_zupt_sigma 2 "--zupt-sigma: -0\\.1 is out of the valid range \
 bn_rel(opt_replay_height_sigma 2 "--height-sigma: 0 is out of the valid range \\(0, 10000\\] m" "${L}|${S}|--height-sigma|0")
 bn_rel(opt_replay_depth_sigma 2 "--depth-sigma: -1 is out of the valid range \\(0, 100\\] m" "${L}|${S}|--depth-sigma|-1")
 bn_rel(opt_replay_predict 2 "--predict-rate: 0 is out of the valid range \\(0, 100000\\] Hz" "${L}|${S}|--predict-rate|0")
+bn_rel(opt_replay_lever 2 "--lever-arm: \\|0,2,0\\| = 2\\.000000 m is out of the valid range \\[0, 1\\] m" "${L}|${S}|--lever-arm|0,2,0")
 bn_rel(opt_replay_unknown 2 "unknown option '--zupt-sigmaa'" "${L}|${S}|--zupt-sigmaa|1")
 bn_rel(opt_simulate_rate 2 "--rate: 0 is out of the valid range \\(0, 100000\\] Hz" "simulate|--preset|static|--rate|0")
 bn_rel(opt_simulate_rate_inline 2 "--rate: 1e9 is out of the valid range \\(0, 100000\\] Hz" "simulate|--preset|static|--rate=1e9")
