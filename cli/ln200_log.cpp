@@ -16,7 +16,9 @@ namespace {
 const char *const kRateNames[6] = {"wx", "wy", "wz", "fx", "fy", "fz"};
 const char *const kIncNames[6] = {"dthx", "dthy", "dthz", "dvx", "dvy", "dvz"};
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+// Separators: space and TAB only (a CR only as the line's end; any other
+// control byte fails its token and is then reported as a control character).
+inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
 
 // Shown in messages: the token, shortened when it is long.
 std::string quote(const char *b, const char *e)
@@ -231,13 +233,20 @@ int ln200_reader::next(ln200_record &r, std::string &err)
       }
       return bad(last_bad_);
     }
-    if (const char *c = find_control(b, e)) {
-      err = where(line_) + control_reason(b, c);
-      return bad(bad_line::control);
-    }
+    // Control bytes: a good data line cannot hold one (it is no separator
+    // and no part of a number), so the scan runs only for comment lines and
+    // on the way to an error: the good path pays nothing for it.
+    const char *const line_end = e;
+    auto control = [&]() -> bool {
+      const char *c = find_control(b, line_end);
+      if (c) err = where(line_) + control_reason(b, c);
+      return c != nullptr;
+    };
+    if (e > b && e[-1] == '\r') --e;  // CRLF
     const char *p = b;
     while (p < e && is_blank(*p)) ++p;
     if (p == e || *p == '#') {  // blank or comment line
+      if (control()) return bad(bad_line::control);
       ++n_comment_;
       continue;
     }
@@ -260,6 +269,7 @@ int ln200_reader::next(ln200_record &r, std::string &err)
       ++n;
       while (p < e && is_blank(*p)) ++p;
     }
+    if ((kind || n != ncol) && control()) return bad(bad_line::control);
     if (kind) {
       err = where(line_) + col_name(which) + ": " + quote(bad_b, bad_e) +
             (kind == 1   ? " is not a number"
