@@ -131,6 +131,10 @@ bn_rel(calib_bias_range 1 "calib_bias_range\\.cfg:4: gyro_bias_dph: element 2 = 
        "replay|${bn_rel_log}|${S}|--calibration|${B}/calib_bias_range.cfg")
 bn_rel(calib_unknown 1 "calib_unknown\\.cfg:6: unknown key 'gyro_temp_coeff' \\(valid: format, accel_bias_mps2"
        "replay|${bn_rel_log}|${S}|--calibration|${B}/calib_unknown.cfg")
+# CRLF line ends and no final newline, every key = value reader
+bn_rel(scenario_crlf 0 "" "simulate|${B}/scenario_crlf.scn" "-DOUT_RE=\n0 [^\n]* 9\\.8[0-9]*\n$")
+bn_rel(imu_crlf 0 "borenav replay: filter:" "replay|${bn_rel_log}|${S}|--zupt|auto|--imu|${B}/imu_crlf.imu")
+bn_rel(calib_crlf 0 "sample_1hz\\.log: 1504 lines = 1500 samples used" "replay|${bn_rel_log}|${S}|--calibration|${B}/calib_crlf.cfg")
 bn_rel(conditions_range 1 "conditions_range\\.csv:3: vib_x_gpp = 1e\\+06 is outside the valid range \\[0, 1000\\] g peak-to-peak"
        "simulate|--preset|static|--imu|ln200|--conditions|${B}/conditions_range.csv")
 bn_rel(plan_inf 1 "plan_inf\\.csv:3: column 2: 'inf' is not finite \\(NaN or Inf\\)" "survey|--plan|${B}/plan_inf.csv")
