@@ -731,7 +731,13 @@ int cmd_plot(int argc, char **argv)
     for (std::size_t i = 0; i < o.files.size(); ++i)
       load(o.files[i], o.labels.empty() ? std::string() : o.labels[i], ins[i]);
     input truth;
-    if (!o.truth.empty()) load(o.truth, "truth", truth);
+    if (!o.truth.empty()) {
+      load(o.truth, "truth", truth);
+      // the truth is interpolated in time: its t_s must increase
+      std::string terr;
+      const int tc = truth.t.col("t_s");
+      if (tc >= 0 && !column_increases(truth.t, tc, terr)) throw plot_error{EXIT_DATA, terr};
+    }
     const input *tp = o.truth.empty() ? nullptr : &truth;
     std::string kind = o.kind;
     if (kind.empty()) kind = ins[0].has("tau_s") ? "allan" : "plan";

@@ -137,6 +137,10 @@ bn_rel(imu_crlf 0 "borenav replay: filter:" "replay|${bn_rel_log}|${S}|--zupt|au
 bn_rel(calib_crlf 0 "sample_1hz\\.log: 1504 lines = 1500 samples used" "replay|${bn_rel_log}|${S}|--calibration|${B}/calib_crlf.cfg")
 bn_rel(conditions_range 1 "conditions_range\\.csv:3: vib_x_gpp = 1e\\+06 is outside the valid range \\[0, 1000\\] g peak-to-peak"
        "simulate|--preset|static|--imu|ln200|--conditions|${B}/conditions_range.csv")
+bn_rel(truth_repeat 1 "truth_repeat\\.csv:4: t_s = 1 does not increase \\(repeats line 3\\)"
+       "plot|${PROJECT_SOURCE_DIR}/data/sample_1hz_truth.csv|--truth|${B}/truth_repeat.csv|--kind|errors|-o|${bn_rel_dir}/t.svg")
+bn_rel(truth_escape 1 "truth_escape\\.csv:3: control character 0x1b at byte 30"
+       "plot|${PROJECT_SOURCE_DIR}/data/sample_1hz_truth.csv|--truth|${B}/truth_escape.csv|--kind|errors|-o|${bn_rel_dir}/t.svg")
 bn_rel(plan_inf 1 "plan_inf\\.csv:3: column 2: 'inf' is not finite \\(NaN or Inf\\)" "survey|--plan|${B}/plan_inf.csv")
 
 # --- option values, every subcommand: exit 2, the option and its valid range
