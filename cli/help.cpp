@@ -33,12 +33,17 @@ const topic topics[] = {
      "(t_s, md_m, inc_deg); '#' lines and blank lines skipped; every cell a\n"
      "finite number, read exactly; columns are found by name and never change\n"
      "meaning (new ones may be appended).  Configuration is 'key = value' text\n"
-     "with '#' comments.  A bad line stops the run with 'file:line: reason'.\n"},
+     "with '#' comments.  A bad line stops the run with 'file:line: reason'\n"
+     "(replay --on-bad-line skip skips and counts bad log lines instead).\n"
+     "Refused everywhere: control bytes, lines over 65535 bytes, NaN/Inf,\n"
+     "values beyond physical limits, times that do not increase; CRLF and a\n"
+     "missing final newline are fine (docs/formats.md, \"What the readers accept\n"
+     "and refuse\").\n"},
     {"exit-codes", "the exit status of every subcommand",
      "Exit status (cli/commands.h, enum exit_code; the same for every subcommand):\n"
      "  0  EXIT_OK     success\n"
-     "  1  EXIT_DATA   bad input data: a malformed line of a log or table\n"
-     "                 ('file:line: reason' on stderr)\n"
+     "  1  EXIT_DATA   bad input data: a malformed line of a log, table or\n"
+     "                 configuration file ('file:line: reason' on stderr)\n"
      "  2  EXIT_USAGE  bad usage: unknown option, missing or out-of-range value\n"
      "                 (the message gives the valid range)\n"
      "  3  EXIT_IO     I/O error: a file cannot be opened, read or written\n"
