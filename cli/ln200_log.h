@@ -27,6 +27,7 @@
 #define BN_CLI_LN200_LOG_H
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,11 @@ struct ln200_options {
   // takes its interval: without a time column the next sample's interval
   // spans it (and is flagged as a gap), so time is not shifted.
   bool on_bad_skip = false;
+  // When set, the reader takes its bytes from here instead of fread: up to
+  // n bytes into buf, returning how many (> 0), 0 at the end, -1 on error
+  // (errno set).  A source may return fewer bytes than asked for at once
+  // (a growing log: follow_input.h), where fread would wait to fill them.
+  std::function<long(char *buf, std::size_t n)> read_some;
 };
 
 struct ln200_record {
