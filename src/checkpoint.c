@@ -61,7 +61,9 @@ static uint32_t bn_layout_signature(void)
     (uint32_t)offsetof(bn_mech, x), (uint32_t)offsetof(bn_mech, n_steps),
     (uint32_t)offsetof(bn_ekf, P), (uint32_t)offsetof(bn_ekf, acc),
     (uint32_t)offsetof(bn_ekf, b_a_mps2), (uint32_t)offsetof(bn_ekf, n_predict),
-    (uint32_t)offsetof(bn_zupt, T), (uint32_t)offsetof(bn_zupt, mode)};
+    (uint32_t)offsetof(bn_zupt, T), (uint32_t)offsetof(bn_zupt, mode),
+    (uint32_t)sizeof(bn_guard), (uint32_t)offsetof(bn_nav, guard),
+    (uint32_t)offsetof(bn_guard, win), (uint32_t)offsetof(bn_guard, n_samples)};
   unsigned char b[4];
   uint32_t crc = 0u;
   size_t i;

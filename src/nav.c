@@ -23,6 +23,9 @@ bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
   c.vib_bg_step_rps = BN_R(50.0) * BN_DEG / BN_R(3600.0);
   c.zupt_reset_n = 5;
   c.vib_blocks = 2;
+  c.guard = bn_guard_cfg_default(rate_hz);
+  c.guard.noise[0] = c.guard.noise[1] = c.guard.noise[2] = c.zupt.sw_rps;
+  c.guard.noise[3] = c.guard.noise[4] = c.guard.noise[5] = c.zupt.sf_mps2;
   return c;
 }
 
@@ -53,6 +56,8 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   zc.we_rps = n->cfg.mech.earth.we_r;
   st = bn_zupt_init(&n->zupt, &zc);
   if (st != BN_OK) return st;
+  st = bn_guard_init(&n->guard, &cfg->guard);
+  if (st != BN_OK) return st;
   n->since_predict = 0;
   bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   n->w_T = BN_R(0.0);
@@ -78,19 +83,26 @@ static void bn_nav_count(bn_nav *n, const bn_ekf_innov *inf, int k)
     }
 }
 
-bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
+bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
 {
-  bn_sample s;
+  bn_sample s, gs;
+  const bn_sample *raw = &gs;
   bn_status st;
   const bn_earth *E;
-  if (!n || !raw) return BN_E_ARG;
-  if (!bn_isfinite(raw->dt_s) || !bn_isfinite(raw->dtheta_b[0]) ||
-      !bn_isfinite(raw->dtheta_b[1]) || !bn_isfinite(raw->dtheta_b[2]) ||
-      !bn_isfinite(raw->dv_b[0]) || !bn_isfinite(raw->dv_b[1]) || !bn_isfinite(raw->dv_b[2]))
-    return BN_E_NANINF;
-  if (!(raw->dt_s > BN_R(0.0))) return BN_E_ARG;
+  if (!n || !raw_in) return BN_E_ARG;
+  /* 0. the guard: a refused sample leaves the whole instance as it was */
+  st = bn_guard_step(&n->guard, raw_in, &gs);
+  if (st < 0) return st;
   E = &n->cfg.mech.earth;
-  n->flags = 0;
+  n->flags = n->guard.flags;
+  if (n->cfg.filter) {
+    /* what a gap or a clipped channel leaves unknown (bn_guard.h) */
+    int i;
+    for (i = 0; i < 3; ++i) {
+      bn_ekf_inflate(&n->ekf, BN_EKF_ATT + i, n->guard.var_att_rad2);
+      bn_ekf_inflate(&n->ekf, BN_EKF_VEL + i, n->guard.var_vel_m2ps2);
+    }
+  }
 
   /* 1. sensor compensation */
   if (n->cfg.filter)
@@ -112,7 +124,6 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
       if (n->vib_run < 255) n->vib_run++;
     } else {
       n->vib_run = 0;
-  n->lpf = NULL;
     }
     vib = (n->vib_run >= n->cfg.vib_blocks) ? (uint8_t)1 : (uint8_t)0;
     if (!vib) ka = kg = BN_R(1.0);

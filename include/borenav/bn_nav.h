@@ -3,6 +3,9 @@
  * @brief The facade: one call per IMU sample runs the whole per-sample path.
  *
  * bn_nav_step(&nav, &raw_sample), top to bottom (src/nav.c):
+ *   0. bn_guard_step       the raw sample checked (bn_guard.h): refused if
+ *                          not valid (state untouched), gaps bridged,
+ *                          spikes held back, saturation and stuck flagged
  *   1. bn_ekf_compensate   sensor compensation with the filter's estimates
  *   2. bn_zupt_step        stationary detector (compensated, unfiltered)
  *      bn_lpf_imu_step     the optional vibration low-pass (n->lpf)
@@ -20,6 +23,7 @@
 
 #include "bn_config.h"
 #include "bn_ekf.h"
+#include "bn_guard.h"
 #include "bn_lpf.h"
 #include "bn_mech.h"
 #include "bn_zupt.h"
@@ -32,6 +36,7 @@ typedef struct {
   bn_mech_cfg mech;
   bn_ekf_cfg ekf;
   bn_zupt_cfg zupt;
+  bn_guard_cfg guard;      /**< the raw-sample checks (bn_guard.h) */
   uint8_t filter;          /**< 1: run the EKF; 0: mechanization only */
   uint8_t zupt_on;         /**< 1: ZUPT (and ZARU if zaru) while stationary */
   uint8_t zaru;            /**< 1: ZARU while stationary */
@@ -56,7 +61,11 @@ enum {
   BN_NAV_REJECTED = 4,     /**< an update at this step was rejected by its gate */
   BN_NAV_UNHEALTHY = 8,    /**< the filter's health flags are set (bn_ekf_health) */
   BN_NAV_VIBRATING = 16,   /**< the measured noise says the tool vibrates */
-  BN_NAV_RESET = 32        /**< the velocity covariance was opened to take a ZUPT */
+  BN_NAV_RESET = 32,       /**< the velocity covariance was opened to take a ZUPT */
+  BN_NAV_GAP = BN_GUARD_GAP,             /**< samples were lost before this one: bridged */
+  BN_NAV_SPIKE = BN_GUARD_SPIKE,         /**< a channel was held back as a spike suspect */
+  BN_NAV_SATURATED = BN_GUARD_SATURATED, /**< a channel is at its range */
+  BN_NAV_STUCK = BN_GUARD_STUCK          /**< a channel repeats one raw value (stuck) */
 };
 
 typedef struct {
@@ -64,6 +73,7 @@ typedef struct {
   bn_mech mech;
   bn_ekf ekf;
   bn_zupt zupt;
+  bn_guard guard;          /**< the raw-sample checks and their counters */
   uint16_t since_predict;
   bn_real w_sum[3];        /**< sum of compensated dtheta while stationary (rad) */
   bn_real w_T;             /**< its duration (s) */
@@ -82,20 +92,28 @@ typedef struct {
 } bn_nav;
 
 /** Defaults for an LN-200 at rate_hz: filter on, ZUPT + ZARU on, prediction
- *  at 10 Hz, ZUPT sigma 0.001 m/s; the Earth model WGS84. */
+ *  at 10 Hz, ZUPT sigma 0.001 m/s; the Earth model WGS84; the guard's
+ *  defaults (bn_guard_cfg_default) with the spike test's noise from the
+ *  detector's per-sample noise (zupt.sw_rps, zupt.sf_mps2). */
 bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz);
 
 /**
  * @return BN_OK, or the first error of bn_mech_init / bn_ekf_init /
- *         bn_zupt_init (BN_E_ARG, BN_E_NANINF, BN_E_SINGULAR).
+ *         bn_zupt_init / bn_guard_init (BN_E_ARG, BN_E_NANINF, BN_E_SINGULAR).
  */
 bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0);
 
 /**
- * One raw sample through the whole path.
- * @return BN_OK; BN_E_ARG / BN_E_NANINF for a bad sample (rejected, state
- *         unchanged); BN_E_STATE if the mechanization or the filter failed
- *         (state kept as before the step where possible; see flags).
+ * One raw sample through the whole path.  The guard runs first
+ * (bn_guard_step); the variance it returns for a gap or a saturated channel
+ * is added to the filter's attitude and velocity states (each axis).
+ * @return BN_OK (the guard's flags, if any, are in n->flags); BN_E_ARG
+ *         (NULL, dt <= 0), BN_E_NANINF (NaN/Inf in dt or a channel),
+ *         BN_E_RANGE (dt far from the nominal interval: bn_guard_cfg's
+ *         dt_min_ratio, gap_max_s) for a bad sample: refused, the whole
+ *         instance unchanged, the next good sample continues as if the bad
+ *         one had not been there; BN_E_STATE if the mechanization or the
+ *         filter failed (state kept as before the step where possible).
  */
 bn_status bn_nav_step(bn_nav *n, const bn_sample *raw);
 
