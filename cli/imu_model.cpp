@@ -11,7 +11,7 @@ namespace {
 const double kDegPerHourToRps = 3.14159265358979323846 / 180.0 / 3600.0;
 const double kDegToRad = 3.14159265358979323846 / 180.0;
 // streams of rng(seed, stream): 100 * triad + term
-enum { S_BIAS = 1, S_SCALE, S_MISALIGN, S_GM, S_WHITE, S_SHIFT, S_OSC, S_BOARD = 900 };
+enum { S_BIAS = 1, S_SCALE, S_MISALIGN, S_GM, S_WHITE, S_SHIFT, S_OSC, S_BOARD = 900, S_STUCK = 901 };
 
 std::uint64_t stream(int triad, int term)
 {
@@ -39,7 +39,7 @@ imu_model::triad_state::triad_state(std::uint64_t seed, int triad)
 
 imu_model::imu_model(const imu_spec &spec, std::uint64_t seed)
     : spec_(spec), st_{triad_state(seed, 0), triad_state(seed, 1)},
-      board_(seed, S_BOARD)
+      board_(seed, S_BOARD), stuck_rng_(seed, S_STUCK)
 {
   for (int k = 0; k < 2; ++k) {
     const imu_triad_spec &t = k == 0 ? spec_.gyro : spec_.accel;
@@ -188,6 +188,25 @@ imu_output imu_model::apply(const double exact_dtheta[3], const double exact_dv[
     }
   }
   if (spec_.drop_on && u_drop < spec_.drop_rate) out.dropped = true;
+  // a stuck channel: the board repeats the channel's last word for
+  // stuck_samples samples (its own stream, drawn every sample)
+  const double u_stuck = stuck_rng_.uniform();
+  const std::uint64_t ch = stuck_rng_.next_u64() % 6;
+  if (spec_.stuck_on && stuck_left_ == 0 && u_stuck < spec_.stuck_rate) {
+    stuck_left_ = std::max(1L, static_cast<long>(spec_.stuck_samples));
+    stuck_ch_ = static_cast<int>(ch);
+    stuck_val_ = last_out_[stuck_ch_];
+    out.stuck_start = true;
+  }
+  if (stuck_left_ > 0) {
+    (stuck_ch_ < 3 ? out.dtheta : out.dv)[stuck_ch_ % 3] = stuck_val_;
+    out.stuck = true;
+    --stuck_left_;
+  }
+  for (int i = 0; i < 3; ++i) {
+    last_out_[i] = out.dtheta[i];
+    last_out_[i + 3] = out.dv[i];
+  }
   return out;
 }
 

@@ -15,7 +15,7 @@
 //     + A(L) int_{t-dt}^{t} u(s) ds            parasitic vibration oscillation
 //   y = clamp(y, -range dt, +range dt)         saturation (on the mean rate)
 //   y = quantize(y + r), r = residual carried  quantization (pulse output)
-//   + spike, dropped flag                      acquisition-board artefacts
+//   + spike, dropped flag, stuck channel       acquisition-board artefacts
 // The Gauss-Markov state advances after each sample with the exact
 // discretisation b_gm <- phi b_gm + sqrt(sigma^2 (1 - phi^2)) n,
 // phi = exp(-dt / tau); it starts in its steady state, N(0, sigma^2).
@@ -47,6 +47,8 @@ struct imu_output {
   bool dropped = false;          // the board lost this sample: do not write it
   bool spike = false;            // a spike was added to one channel
   bool saturated = false;        // a channel hit its range
+  bool stuck_start = false;      // a stuck episode began at this sample
+  bool stuck = false;            // a channel holds its last output (board.stuck)
 };
 
 // The values drawn for this run, in SI (for truth files and tests).
@@ -97,6 +99,11 @@ class imu_model {
   imu_triad_truth tr_[2];
   triad_state st_[2];
   rng board_;
+  rng stuck_rng_;               // its own stream: board.stuck leaves the other draws alone
+  double last_out_[6] = {0, 0, 0, 0, 0, 0};  // the last output of each channel
+  long stuck_left_ = 0;         // samples the stuck episode still lasts
+  int stuck_ch_ = 0;            // its channel (0..2 gyro, 3..5 accelerometer)
+  double stuck_val_ = 0.0;      // the value it holds
   bool was_vibrating_ = false;
   double phi_dt_ = -1.0, phi_[2][3] = {}, q_[2][3] = {};
 };

@@ -84,6 +84,9 @@ std::vector<key_def> keys_of(imu_spec &s)
   k.push_back({"board.spike_rate", 'n', nullptr, &s.spike_rate, 1, 1, 0, false, 1});
   k.push_back({"board.spike_gyro_dps", 'n', nullptr, &s.spike_gyro_dps, 1, 1, 0, false, inf});
   k.push_back({"board.spike_accel_mps2", 'n', nullptr, &s.spike_accel_mps2, 1, 1, 0, false, inf});
+  k.push_back({"board.stuck", 's', &s.stuck_on, nullptr, 0, 1, 0, false, inf});
+  k.push_back({"board.stuck_rate", 'n', nullptr, &s.stuck_rate, 1, 1, 0, false, 1});
+  k.push_back({"board.stuck_samples", 'n', nullptr, &s.stuck_samples, 1, 1, 1, false, 1e9});
   k.push_back({"vib.band_hz", 'v', nullptr, s.vib_band_hz, 2, 1, 0, true, inf});
   return k;
 }

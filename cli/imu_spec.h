@@ -79,6 +79,9 @@ struct imu_spec {
   double spike_rate = 0.0;     // probability of a spike on a sample, [0, 1)
   double spike_gyro_dps = 0.0; // spike amplitude on one gyro axis (deg/s), sign random
   double spike_accel_mps2 = 0.0;  // spike amplitude on one accelerometer axis (m/s^2)
+  bool stuck_on = false;
+  double stuck_rate = 0.0;     // probability that a stuck episode starts on a sample, [0, 1)
+  double stuck_samples = 100;  // samples a stuck channel holds its last output, >= 1
   // band of the parasitic vibration oscillation (Hz), 0 < lo < hi
   double vib_band_hz[2] = {80.0, 120.0};
 };

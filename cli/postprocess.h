@@ -29,6 +29,7 @@ struct nav_row {
   double stationary;    // 0 / 1
   double ratio[3];      // zupt, zaru, height test ratios of the epoch
   double zupt_innov[3]; // this epoch's ZUPT innovations (m/s; 0 when none)
+  double flags;         // bn_nav_solution flags (BN_NAV_*), as a number
   std::int64_t epoch;   // last filter epoch at or before t_s (0: the start)
 };
 

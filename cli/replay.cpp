@@ -15,6 +15,7 @@
 #include "borenav/bn_nav.h"
 #include "aiding.h"
 #include "imu_spec.h"
+#include "stream_guard.h"
 #include "commands.h"
 #include "frontend.h"
 #include "ln200_log.h"
@@ -48,8 +49,10 @@ const char *const kHelp =
     "Options:\n"
     "  --time-column       each line starts with t_s (s), the END of its interval;\n"
     "                      times must increase; a gap > 1.5/rate is warned about\n"
-    "                      and bridged (its line's rates are taken as the average\n"
-    "                      over the whole gap)\n"
+    "                      and bridged: the lost motion is estimated from the\n"
+    "                      rates at its two ends and the filter's covariance is\n"
+    "                      inflated (docs/reliability.md); a gap longer than 1000\n"
+    "                      intervals, or an interval under half of one, is refused\n"
     "  --increments        the six numbers are increments (rad, m/s per sample),\n"
     "                      not interval-averaged rates (rad/s, m/s^2)\n"
     "  --hold-height       hold the height at --height and the up velocity at 0\n"
@@ -59,6 +62,10 @@ const char *const kHelp =
     "                      the exact rotation-vector update\n"
     "  --no-coning         no two-sample coning correction\n"
     "  --no-sculling       no two-sample sculling correction\n"
+    "  --no-spike-filter   spikes (docs/reliability.md) are flagged and counted,\n"
+    "                      not removed\n"
+    "  --no-gap-fill       gaps are flagged and counted, the lost motion not\n"
+    "                      estimated, the covariance not inflated\n"
     "Front end (docs/frontend.md):\n"
     "  --calibration FILE  compensate every sample with the calibration FILE\n"
     "                      written by borenav calibrate (docs/formats.md)\n"
@@ -141,7 +148,10 @@ const char *const kHelp =
     "sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,\n"
     "sigma_azimuth_deg (1-sigma from the filter covariance), stationary (0/1),\n"
     "zupt_ratio,zaru_ratio,height_ratio (the largest normalised test ratio of\n"
-    "the last update of each kind; > 1 was rejected by its gate).\n"
+    "the last update of each kind; > 1 was rejected by its gate), flags (the\n"
+    "bn_nav_solution flag bits, docs/formats.md: 64 gap, 128 spike, 256\n"
+    "saturated, 512 stuck, ...).  At the end a line on stderr counts the\n"
+    "sensor-stream faults.\n"
     "Exit: 0 ok, 1 bad log line, 2 bad usage or option value, 3 I/O error,\n"
     "4 navigation failure (docs/cli.md).\n";
 
@@ -153,6 +163,7 @@ struct options {
   bool have_rate = false, have_lat = false, have_lon = false, have_h = false, have_att = false;
   bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
   bool time_column = false, increments = false;
+  bool no_spike_filter = false, no_gap_fill = false;
   std::string out;  // empty or "-": stdout
   frontend_options fe;  // calibration, low-pass, alignment, FLP (frontend.h)
   bool have_flp_mu = false;
@@ -399,6 +410,10 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.no_coning);
     } else if (a == "--no-sculling") {
       ok = flag(o.no_sculling);
+    } else if (a == "--no-spike-filter") {
+      ok = flag(o.no_spike_filter);
+    } else if (a == "--no-gap-fill") {
+      ok = flag(o.no_gap_fill);
     } else if (a == "--time-column") {
       ok = flag(o.time_column);
     } else if (a == "--increments") {
@@ -495,10 +510,10 @@ std::vector<column> filter_columns()
           {"sigma_ve_mps", 6},     {"sigma_vn_mps", 6},     {"sigma_vu_mps", 6},
           {"sigma_tilt_e_deg", 7}, {"sigma_tilt_n_deg", 7}, {"sigma_azimuth_deg", 7},
           {"stationary", 0},       {"zupt_ratio", 4},       {"zaru_ratio", 4},
-          {"height_ratio", 4}};
+          {"height_ratio", 4},     {"flags", 0}};
 }
 
-constexpr int kBaseCols = 13, kFilterCols = 13, kMaxCols = kBaseCols + kFilterCols;
+constexpr int kBaseCols = 13, kFilterCols = 14, kMaxCols = kBaseCols + kFilterCols;
 
 double max_ratio(const bn_ekf_innov *inf, int n)
 {
@@ -526,6 +541,7 @@ nav_row capture(double t_s, const bn_nav &nav, std::int64_t epoch)
   }
   for (int i = 0; i < 4; ++i) r.q[i] = static_cast<double>(sol.q_b2l[i]);
   r.stationary = (sol.flags & BN_NAV_STATIONARY) ? 1.0 : 0.0;
+  r.flags = static_cast<double>(sol.flags);
   r.ratio[0] = max_ratio(nav.last_zupt, 3);
   r.ratio[1] = max_ratio(nav.last_zaru, 3);
   r.ratio[2] = max_ratio(&nav.last_height, 1);
@@ -562,6 +578,7 @@ struct row_maker {
     f[10] = rw.ratio[0];
     f[11] = rw.ratio[1];
     f[12] = rw.ratio[2];
+    f[13] = rw.flags;
   }
 };
 
@@ -634,6 +651,10 @@ int cmd_replay(int argc, char **argv)
     };
     ncfg.zupt.sf_mps2 = static_cast<bn_real>(std::fmax(per_sample(ns.vrw_mps_rts[0], spec.accel), 1e-9));
     ncfg.zupt.sw_rps = static_cast<bn_real>(std::fmax(per_sample(ns.arw_rad_rts[0], spec.gyro), 1e-12));
+    ncfg.guard = guard_cfg_from_spec(spec, o.rate_hz, o.increments,
+                                     per_sample(ns.arw_rad_rts[0], spec.gyro),
+                                     per_sample(ns.vrw_mps_rts[0], spec.accel), !o.no_spike_filter,
+                                     !o.no_gap_fill);
   }
   ncfg.filter = o.filter() ? 1 : 0;
   ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;
@@ -878,7 +899,8 @@ int cmd_replay(int argc, char **argv)
   while (got > 0) {
     prog.tick(reader.samples());
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
-      std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
+      std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged "
+                   "(docs/reliability.md)\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
     if (use_schedule) {
       double t_mid = rec.t_s - 0.5 * rec.dt_s;
@@ -908,6 +930,11 @@ int cmd_replay(int argc, char **argv)
     st = bn_nav_step(&nav, &rec.s);
     if (nav.flags & BN_NAV_VIBRATING) ++n_vib;
     if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
+    if (st == BN_E_ARG || st == BN_E_NANINF || st == BN_E_RANGE) {  // the guard refused it
+      std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), rec.line_no,
+                   guard_refusal(st, rec.dt_s, nav.guard.cfg).c_str());
+      return fail(EXIT_DATA);
+    }
     if (st < 0) {
       std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_nav_step: %s)\n",
                    reader.name().c_str(), rec.line_no, rec.t_s, status_name(st));
@@ -1081,6 +1108,7 @@ int cmd_replay(int argc, char **argv)
   if (reader.gaps() > kMaxGapWarnings)
     std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
                  reader.name().c_str(), reader.gaps(), kMaxGapWarnings);
+  print_stream_faults(stderr, reader.name(), nav.guard);
   if (n_fast > 1)
     std::fprintf(stderr, "%s: warning: %ld samples in all turned faster than the low-pass cut-off\n",
                  reader.name().c_str(), n_fast);

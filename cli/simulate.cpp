@@ -321,7 +321,7 @@ int cmd_simulate(int argc, char **argv)
 
   std::unique_ptr<sim::imu_model> model(new sim::ideal_imu);
   std::unique_ptr<imu_model> err_model(with_errors ? new imu_model(spec, seed) : nullptr);
-  long n_drop = 0, n_spike = 0, n_sat = 0;
+  long n_drop = 0, n_spike = 0, n_sat = 0, n_stuck = 0;
   sim::sensor sn(*sc.traj, *bn_earth_wgs84(), sc.lat_rad, sc.lon_rad, sc.h_m);
 
   std::fprintf(olog.f,
@@ -417,6 +417,7 @@ int cmd_simulate(int argc, char **argv)
         const imu_output o = err_model->apply(xt, xv, sb - sa, sb, sched.at(sa, sb));
         n_spike += o.spike;
         n_sat += o.saturated;
+        n_stuck += o.stuck_start;
         if (o.dropped) {
           ++n_drop;
           continue;
@@ -451,10 +452,10 @@ int cmd_simulate(int argc, char **argv)
     std::fprintf(stderr, "borenav simulate: write error: %s\n", std::strerror(errno));
     return EXIT_IO;
   }
-  if (with_errors && (n_drop || n_spike || n_sat))
+  if (with_errors && (n_drop || n_spike || n_sat || n_stuck))
     std::fprintf(stderr,
                  "borenav simulate: IMU model: %ld sensor samples dropped, %ld spikes, %ld "
-                 "saturated\n", n_drop, n_spike, n_sat);
+                 "saturated, %ld stuck episodes\n", n_drop, n_spike, n_sat, n_stuck);
   if (flagged)
     std::fprintf(stderr,
                  "borenav simulate: note: %ld truth rows have pitch within 0.06 deg of +-90 deg "

@@ -56,6 +56,8 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg)
     g->rep[i] = 0;
   }
   g->head = g->count = g->have_prev = g->pending = 0;
+  g->sat_run[0] = g->sat_run[1] = 0;
+  g->noisy = 0;
   g->flags = 0;
   g->var_att_rad2 = g->var_vel_m2ps2 = BN_R(0.0);
   g->n_samples = g->n_gaps = g->n_lost = 0;
@@ -80,12 +82,31 @@ static bn_real bn_guard_median(const bn_real *x, int n)
 
 static bn_real bn_guard_max(bn_real a, bn_real b) { return a > b ? a : b; }
 
+/* 1 when channel i's window looks like noise: at least 3 sign changes of
+ * its first difference (zero differences skipped) over the BN_GUARD_WIN
+ * samples, oldest first.  White noise changes sign at 2 of 3 steps; a
+ * smooth motion at most once or twice over 9 samples. */
+static int bn_guard_noisy(const bn_guard *g, int i)
+{
+  bn_real last = BN_R(0.0);
+  int j, flips = 0;
+  if (g->count < BN_GUARD_WIN) return 0;
+  for (j = 1; j < BN_GUARD_WIN; ++j) {
+    bn_real d = g->win[i][(g->head + j) % BN_GUARD_WIN] - g->win[i][(g->head + j - 1) % BN_GUARD_WIN];
+    if (d == BN_R(0.0)) continue;
+    if ((d > BN_R(0.0)) != (last > BN_R(0.0)) && last != BN_R(0.0)) ++flips;
+    last = d;
+  }
+  return flips >= 3;
+}
+
 bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
 {
   const bn_guard_cfg *c;
   bn_real raw[BN_GUARD_NCH], rate[BN_GUARD_NCH], x[BN_GUARD_NCH];
   bn_real dt, T = BN_R(0.0), own, var_a = BN_R(0.0), var_v = BN_R(0.0);
   unsigned flags = 0, pend = 0;
+  uint32_t sat_run[2];
   int i, gap;
   if (!g || !in || !out) return BN_E_ARG;
   c = &g->cfg;
@@ -154,27 +175,45 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
     }
   }
 
-  /* 4. saturation, on the raw value: the sensor clips at its range */
-  for (i = 0; i < BN_GUARD_NCH; ++i) {
-    bn_real r = c->range[i] * own;
-    if (c->range[i] > BN_R(0.0) && bn_fabs(raw[i]) >= r - BN_R(1.5) * c->lsb[i]) {
-      if (!(flags & BN_GUARD_SATURATED)) g->n_saturated++;
-      flags |= BN_GUARD_SATURATED;
-      if (i < 3)
-        var_a = bn_guard_max(var_a, r * r);
-      else
-        var_v = bn_guard_max(var_v, r * r);
+  /* 4. saturation, on the raw value: the sensor clips at its range; the
+   *    clipped excess keeps its sign while the clipping lasts, so the added
+   *    sd grows linearly over a run of n samples: (2n - 1) (range dt)^2 */
+  {
+    bn_real sa = BN_R(0.0), sv = BN_R(0.0);
+    for (i = 0; i < BN_GUARD_NCH; ++i) {
+      bn_real r = c->range[i] * own;
+      if (c->range[i] > BN_R(0.0) && bn_fabs(raw[i]) >= r - BN_R(1.5) * c->lsb[i]) {
+        flags |= BN_GUARD_SATURATED;
+        if (i < 3)
+          sa = bn_guard_max(sa, r * r);
+        else
+          sv = bn_guard_max(sv, r * r);
+      }
     }
+    if (flags & BN_GUARD_SATURATED) g->n_saturated++;
+    sat_run[0] = sa > BN_R(0.0) ? g->sat_run[0] + 1u : 0u;
+    sat_run[1] = sv > BN_R(0.0) ? g->sat_run[1] + 1u : 0u;
+    var_a += (BN_R(2.0) * (bn_real)sat_run[0] - BN_R(1.0)) * sa;
+    var_v += (BN_R(2.0) * (bn_real)sat_run[1] - BN_R(1.0)) * sv;
   }
 
-  /* 5. stuck: one raw value repeated longer than the noise makes plausible */
+  /* 5. stuck: one raw value repeated longer than the noise makes plausible,
+   *    on a channel that was noisy when the repeat began (its window showed
+   *    noise): a noise-free channel (a simulated log, a steady channel with
+   *    noise below its LSB) holding a value is not a frozen sensor. */
   for (i = 0; i < BN_GUARD_NCH; ++i) {
     if (g->have_prev && raw[i] == g->prev_raw[i]) {
       if (g->rep[i] < 65535u) g->rep[i]++;
+      if (g->rep[i] == 2) {
+        if (bn_guard_noisy(g, i))
+          g->noisy |= (uint8_t)(1u << i);
+        else
+          g->noisy &= (uint8_t)~(1u << i);
+      }
     } else {
       g->rep[i] = 1;
     }
-    if (c->stuck_n[i] > 0 && g->rep[i] >= c->stuck_n[i]) {
+    if (c->stuck_n[i] > 0 && g->rep[i] >= c->stuck_n[i] && (g->noisy & (1u << i))) {
       if (g->rep[i] == c->stuck_n[i]) g->n_stuck++;
       flags |= BN_GUARD_STUCK;
     }
@@ -200,6 +239,8 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
 
   /* commit */
   g->pending = (uint8_t)pend;
+  g->sat_run[0] = sat_run[0];
+  g->sat_run[1] = sat_run[1];
   for (i = 0; i < BN_GUARD_NCH; ++i) {
     g->win[i][g->head] = rate[i];
     g->prev_raw[i] = raw[i];

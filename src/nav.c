@@ -124,6 +124,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
       if (n->vib_run < 255) n->vib_run++;
     } else {
       n->vib_run = 0;
+  n->lpf = NULL;
     }
     vib = (n->vib_run >= n->cfg.vib_blocks) ? (uint8_t)1 : (uint8_t)0;
     if (!vib) ka = kg = BN_R(1.0);

@@ -26,6 +26,10 @@
  *   5. stuck: the same raw increment repeated stuck_n[c] samples in a row
  *      (bn_guard_stuck_count derives stuck_n from the noise/LSB ratio):
  *      BN_GUARD_STUCK while the repeat lasts; the value is used as it is.
+ *      Only a channel that looked noisy when the repeat began counts (at
+ *      least 3 sign changes of its first difference over the BN_GUARD_WIN
+ *      samples before): a noise-free channel (a simulated log) holding a
+ *      value is not a frozen sensor.
  * Channels: 0..2 gyro x, y, z (rates rad/s, increments rad), 3..5
  * accelerometer x, y, z (m/s^2, m/s).
  *
@@ -94,9 +98,11 @@ typedef struct {
   bn_real prev_rate[BN_GUARD_NCH];  /**< mean rates passed on for the last sample */
   bn_real prev_raw[BN_GUARD_NCH];   /**< last raw increments (stuck test) */
   uint16_t rep[BN_GUARD_NCH];       /**< how many samples in a row had that raw value */
+  uint8_t noisy;                    /**< bit c: channel c was noisy when its repeat began */
   bn_real held[BN_GUARD_NCH];       /**< increment held back from a suspect (rad, m/s) */
   bn_real held_med[BN_GUARD_NCH];   /**< the window median at the suspect */
   bn_real held_thr[BN_GUARD_NCH];   /**< the threshold at the suspect */
+  uint32_t sat_run[2];   /**< samples in a row with a gyro / accelerometer channel clipped */
   unsigned flags;        /**< BN_GUARD_* of the last sample */
   bn_real var_att_rad2;  /**< attitude variance to add for the last sample (rad^2, per axis) */
   bn_real var_vel_m2ps2; /**< velocity variance to add for the last sample (m^2/s^2, per axis) */
@@ -151,8 +157,10 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg);
  *   identification", IEEE TCST 10(1), 2002.
  * @par Saturation
  *   |x| >= range dt - 1.5 lsb; the clipped excess is unknown: its 1-sigma
- *   is taken as range dt (the true rate up to twice the range), added to
- *   the attitude (gyro) or velocity (accelerometer) variance.
+ *   is taken as range dt per sample (the true rate up to twice the range),
+ *   of one sign while the clipping lasts, so that after n clipped samples
+ *   in a row the added sd is n range dt: the n-th adds (2n - 1)(range dt)^2
+ *   to the attitude (gyro) or velocity (accelerometer) variance per axis.
  */
 bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out);
 

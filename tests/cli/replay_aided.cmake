@@ -34,7 +34,7 @@ add_test(NAME cli.replay.aided_columns
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
                  "-DARGS=replay|${bn_sample_log}|${bn_start}|--zupt|auto|--height-aid|1106.6|--output-rate|0.01"
                  -DWANT_RC=0
-                 "-DOUT_RE=^t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,pitch_deg,roll_deg,azimuth_deg,sigma_e_m,sigma_n_m,sigma_u_m,sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,sigma_azimuth_deg,stationary,zupt_ratio,zaru_ratio,height_ratio\n"
+                 "-DOUT_RE=^t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,pitch_deg,roll_deg,azimuth_deg,sigma_e_m,sigma_n_m,sigma_u_m,sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,sigma_azimuth_deg,stationary,zupt_ratio,zaru_ratio,height_ratio,flags\n"
                  "-DERR_RE=filter: 1500 predictions, [0-9]+ ZUPT epochs, [0-9]+ ZARU, 1500 height updates"
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/expect.cmake)
 set_tests_properties(cli.replay.aided_columns PROPERTIES LABELS cli)

@@ -85,7 +85,7 @@ add_test(NAME cli.replay_front.lowpass_behind_detector_ref
                  --attitude 0.3,-0.2,97.675 --zupt auto --height-aid 1106.6 -o ${bn_front_dir}/lp_ref.csv)
 set_tests_properties(cli.replay_front.lowpass_behind_detector_ref PROPERTIES LABELS cli
                      FIXTURES_SETUP lp_ref)
-set(bn_lp_tols "t_s=0|lat_deg=1|lon_deg=1|h_m=1e9|east_m=1e9|north_m=1e9|up_m=1e9|ve_mps=1e9|vn_mps=1e9|vu_mps=1e9|pitch_deg=1e9|roll_deg=1e9|azimuth_deg=1e9|sigma_e_m=1e9|sigma_n_m=1e9|sigma_u_m=1e9|sigma_ve_mps=1e9|sigma_vn_mps=1e9|sigma_vu_mps=1e9|sigma_tilt_e_deg=1e9|sigma_tilt_n_deg=1e9|sigma_azimuth_deg=1e9|stationary=0|zupt_ratio=1e9|zaru_ratio=1e9|height_ratio=1e9")
+set(bn_lp_tols "t_s=0|lat_deg=1|lon_deg=1|h_m=1e9|east_m=1e9|north_m=1e9|up_m=1e9|ve_mps=1e9|vn_mps=1e9|vu_mps=1e9|pitch_deg=1e9|roll_deg=1e9|azimuth_deg=1e9|sigma_e_m=1e9|sigma_n_m=1e9|sigma_u_m=1e9|sigma_ve_mps=1e9|sigma_vn_mps=1e9|sigma_vu_mps=1e9|sigma_tilt_e_deg=1e9|sigma_tilt_n_deg=1e9|sigma_azimuth_deg=1e9|stationary=0|zupt_ratio=1e9|zaru_ratio=1e9|height_ratio=1e9|flags=1e9")
 add_test(NAME cli.replay_front.lowpass_behind_detector
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:borenav_cli>" "-DCMP=$<TARGET_FILE:csv_compare>"
                  "-DARGS=replay|${bn_lp_args}|--lowpass-cutoff|0.02" "-DOUT=${bn_front_dir}/lp.csv"

@@ -193,6 +193,9 @@ static void test_saturation(void)
                                                 (g.flags & BN_GUARD_SATURATED));
   check_near("attitude variance (range dt)^2", (double)g.var_att_rad2, rg * dtn * rg * dtn, 0,
              RTOL * 100);
+  bn_guard_step(&g, &s, &o); /* clipped twice in a row: sd 2 range dt */
+  check_near("second clipped sample adds 3 (range dt)^2", (double)g.var_att_rad2,
+             3 * rg * dtn * rg * dtn, 0, RTOL * 100);
   r[1] = 0.0;
   r[3] = 0.999 * ra; /* 0.1 % below: 0.39 m/s^2, far more than 1.5 LSB/dt = 0.037 m/s^2 */
   s = mk(dtn, r);
@@ -203,7 +206,7 @@ static void test_saturation(void)
   bn_guard_step(&g, &s, &o);
   check_near("velocity variance (range dt)^2", (double)g.var_vel_m2ps2, ra * dtn * ra * dtn, 0,
              RTOL * 100);
-  check_near("saturated samples", g.n_saturated, 2, 0, 0);
+  check_near("saturated samples", g.n_saturated, 3, 0, 0);
 }
 
 /* The stuck count against a Monte Carlo of its model (white noise plus a
@@ -239,9 +242,14 @@ static void test_stuck(void)
   c.spike_mode = BN_GUARD_SPIKE_OFF;
   c.stuck_n[3] = 5;
   bn_guard_init(&g, &c);
-  for (k = 0; k < 4; ++k) {
+  for (k = 0; k < 12; ++k) { /* a smooth ramp, then a hold: not a frozen sensor */
     s = mk(0.0025, r);
-    s.dv_b[0] = (bn_real)(1e-3 * (double)k); /* varies: not stuck */
+    s.dv_b[0] = (bn_real)(1e-3 * (double)(k < 6 ? k : 6));
+    bn_guard_step(&g, &s, &o);
+  }
+  check_true("a noise-free channel holding its value is not stuck", g.n_stuck == 0 && g.flags == 0);
+  for (k = 0; k < 12; ++k) { /* noise: the sign of the difference alternates */
+    s.dv_b[0] = (bn_real)(1e-3 * (double)(k % 2) + 1e-4 * (double)(k % 3));
     bn_guard_step(&g, &s, &o);
   }
   for (k = 1; k <= 8; ++k) {

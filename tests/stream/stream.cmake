@@ -1,0 +1,40 @@
+# Sensor-stream faults on simulated data where the truth is known
+# (docs/reliability.md "The sensor stream"), label accuracy.  Each test
+# simulates tests/stream/stream.scn (400 Hz LN-200, 60 s at rest, two
+# 10 deg/s turns with holds; 2.5 min, seed 5) with one acquisition-board
+# fault, replays it aided (ZUPT + height) and requires:
+#  - the guard's count of that fault = the simulator's count of what it
+#    injected, within TOL, and every other fault class within FA of the
+#    truth (no false alarms of another kind);
+#  - bounds on the trajectory error (stream_error), and with the guard's
+#    action switched off, the error beyond a bound (the action's effect).
+# Bounds from the measured double/float values (docs/reliability.md) with
+# margin; each is at least 3x from the value the other run gives, so a
+# guard that does nothing fails.
+add_executable(stream_error ${CMAKE_CURRENT_LIST_DIR}/stream_error.cpp)
+target_link_libraries(stream_error PRIVATE bn_host)
+target_compile_options(stream_error PRIVATE ${BN_CXX_WARNINGS})
+set(bn_stream_dir ${CMAKE_CURRENT_BINARY_DIR}/stream)
+file(MAKE_DIRECTORY ${bn_stream_dir})
+function(bn_stream_test name imu rpimu kind tol fa bounds offarg offbounds)
+  add_test(NAME accuracy.stream_${name}
+           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DERR=$<TARGET_FILE:stream_error>
+                   -DSCN=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/stream.scn -DDIR=${bn_stream_dir}
+                   -DNAME=${name} -DIMU=${imu} -DRPIMU=${rpimu} -DSEED=5 -DKIND=${kind}
+                   -DTOL=${tol} -DFA=${fa} "-DBOUNDS=${bounds}" "-DOFFARG=${offarg}"
+                   "-DOFFBOUNDS=${offbounds}"
+                   -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/scripts/fault_run.cmake)
+  set_tests_properties(accuracy.stream_${name} PROPERTIES LABELS accuracy TIMEOUT 300)
+endfunction()
+set(d ${CMAKE_CURRENT_LIST_DIR})
+# spikes: 20 deg/s and 20 m/s^2 on one channel, rate 1e-3 per sample
+bn_stream_test(spiky ${d}/spiky.imu ln200 spike 1 1 "max_h<=0.3|end_h<=0.08|max_az<=0.5"
+               --no-spike-filter "max_az>=1.5|end_h>=0.1")
+# dropped samples, rate 1e-3 per sample: every lost sample is counted
+bn_stream_test(gappy ${d}/gappy.imu ln200 drop 0 1 "max_h<=0.3|max_up<=0.05"
+               --no-gap-fill "max_up>=0.3")
+# gyros saturating at 5 deg/s in 10 deg/s turns (the edge: within 1.5 LSB
+# of the range counts as clipped, about 0.2 % more samples)
+bn_stream_test(saturating ${d}/saturating.imu ${d}/saturating.imu sat 20 1 "end_h>=1" "" "")
+# a channel frozen for 0.5 s, rate 2e-4 per sample
+bn_stream_test(stuck ${d}/stuck.imu ln200 stuck 0 1 "max_h<=0.3|end_h<=0.08" "" "")
