@@ -104,7 +104,7 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
 {
   const bn_guard_cfg *c;
   bn_real raw[BN_GUARD_NCH], rate[BN_GUARD_NCH], x[BN_GUARD_NCH];
-  bn_real dt, T = BN_R(0.0), own, var_a = BN_R(0.0), var_v = BN_R(0.0);
+  bn_real dt, T = BN_R(0.0), own, inv_own, inv_dt, var_a = BN_R(0.0), var_v = BN_R(0.0);
   unsigned flags = 0, pend = 0;
   uint32_t sat_run[2];
   int i, gap;
@@ -134,8 +134,9 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
     /* a window older than itself says nothing about the level now */
     if (T > (bn_real)BN_GUARD_WIN * c->dt_nom_s) g->count = 0;
   }
+  inv_own = BN_R(1.0) / own;
   for (i = 0; i < BN_GUARD_NCH; ++i) {
-    rate[i] = raw[i] / own;
+    rate[i] = raw[i] * inv_own;
     x[i] = raw[i];
   }
 
@@ -150,15 +151,20 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
           if (c->spike_mode == BN_GUARD_SPIKE_REPLACE) x[i] += g->held[i];
         }
       } else if (g->count == BN_GUARD_WIN) {
-        bn_real dev[BN_GUARD_WIN], m, s, thr, prev;
+        bn_real dev[BN_GUARD_WIN], m, s, thr;
+        const bn_real jump = bn_fabs(rate[i] - g->win[i][(g->head + BN_GUARD_WIN - 1) % BN_GUARD_WIN]);
         int j;
+        /* the threshold is at least its floors: a sample that does not jump
+         * from the one before by that much cannot be a suspect, and the two
+         * medians (most of the guard's cost) are skipped */
+        thr = bn_guard_max(c->spike_k * c->noise[i],
+                           (i < 3 ? c->alpha_max_rps2 : c->jerk_max_mps3) * c->dt_nom_s);
+        if (!(jump > thr)) continue;
         m = bn_guard_median(g->win[i], BN_GUARD_WIN);
         for (j = 0; j < BN_GUARD_WIN; ++j) dev[j] = bn_fabs(g->win[i][j] - m);
         s = BN_R(1.4826) * bn_guard_median(dev, BN_GUARD_WIN);
-        thr = c->spike_k * bn_guard_max(s, c->noise[i]);
-        thr = bn_guard_max(thr, (i < 3 ? c->alpha_max_rps2 : c->jerk_max_mps3) * c->dt_nom_s);
-        prev = g->win[i][(g->head + BN_GUARD_WIN - 1) % BN_GUARD_WIN];
-        if (bn_fabs(rate[i] - m) > thr && bn_fabs(rate[i] - prev) > thr) {
+        thr = bn_guard_max(thr, c->spike_k * s);
+        if (bn_fabs(rate[i] - m) > thr && jump > thr) {
           flags |= BN_GUARD_SPIKE;
           pend |= 1u << i;
           g->n_suspects++;
@@ -238,13 +244,14 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
   }
 
   /* commit */
+  inv_dt = BN_R(1.0) / dt;
   g->pending = (uint8_t)pend;
   g->sat_run[0] = sat_run[0];
   g->sat_run[1] = sat_run[1];
   for (i = 0; i < BN_GUARD_NCH; ++i) {
     g->win[i][g->head] = rate[i];
     g->prev_raw[i] = raw[i];
-    g->prev_rate[i] = x[i] / dt;
+    g->prev_rate[i] = x[i] * inv_dt;
   }
   g->head = (uint8_t)((g->head + 1) % BN_GUARD_WIN);
   if (g->count < BN_GUARD_WIN) g->count++;
