@@ -38,3 +38,31 @@ bn_stream_test(gappy ${d}/gappy.imu ln200 drop 0 1 "max_h<=0.3|max_up<=0.05"
 bn_stream_test(saturating ${d}/saturating.imu ${d}/saturating.imu sat 20 1 "end_h>=1" "" "")
 # a channel frozen for 0.5 s, rate 2e-4 per sample
 bn_stream_test(stuck ${d}/stuck.imu ln200 stuck 0 1 "max_h<=0.3|end_h<=0.08" "" "")
+
+# The CLI side (label cli): a gap shows as flag 64 in the row after it and
+# in the summary; an interval under half a nominal one, or over 1000, is
+# refused as file:line with exit 1 (data error) before any output row of it.
+set(bn_sg_start --time-column|--rate|1|--lat|51|--lon|-114|--height|0|--attitude|0,0,0)
+set(bn_sg_rest "0 0 7.29e-5 0 0 9.81\n")
+file(WRITE ${bn_stream_dir}/gap.log "1 ${bn_sg_rest}2 ${bn_sg_rest}5 ${bn_sg_rest}6 ${bn_sg_rest}")
+file(WRITE ${bn_stream_dir}/short_dt.log "1 ${bn_sg_rest}2 ${bn_sg_rest}2.3 ${bn_sg_rest}3 ${bn_sg_rest}")
+file(WRITE ${bn_stream_dir}/long_dt.log "1 ${bn_sg_rest}2 ${bn_sg_rest}1003 ${bn_sg_rest}")
+set(bn_sg_expect ${PROJECT_SOURCE_DIR}/tests/cli/scripts/expect.cmake)
+add_test(NAME cli.stream.gap_flag
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_stream_dir}/gap.log|${bn_sg_start}|--height-aid|0" -DWANT_RC=0
+                 "-DERR_RE=sensor stream: 1 gaps \\(2 samples lost, bridged and inflated\\)"
+                 "-DOUT_RE=,flags\n|\n5\\.000000,[^\n]*,64\n6\\.000000,[^\n]*,0\n"
+                 -P ${bn_sg_expect})
+add_test(NAME cli.stream.short_interval
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_stream_dir}/short_dt.log|${bn_sg_start}" -DWANT_RC=1
+                 "-DERR_RE=short_dt\\.log:3: interval dt = 0\\.3 s is shorter than 0\\.5 nominal intervals"
+                 -P ${bn_sg_expect})
+add_test(NAME cli.stream.long_interval
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
+                 "-DARGS=replay|${bn_stream_dir}/long_dt.log|${bn_sg_start}" -DWANT_RC=1
+                 "-DERR_RE=long_dt\\.log:3: interval dt = 1001 s is longer than 1000 s"
+                 -P ${bn_sg_expect})
+set_tests_properties(cli.stream.gap_flag cli.stream.short_interval cli.stream.long_interval
+                     PROPERTIES LABELS cli)
