@@ -17,7 +17,7 @@ bn_guard_cfg bn_guard_cfg_default(bn_real rate_hz)
   c.gap_w_rps = BN_R(0.1) * BN_DEG;
   c.gap_f_mps2 = BN_R(0.1);
   c.spike_mode = BN_GUARD_SPIKE_REPLACE;
-  c.spike_k = BN_R(5.0);
+  c.spike_k = BN_R(8.0);
   c.alpha_max_rps2 = BN_R(10.0);
   c.jerk_max_mps3 = BN_R(200.0);
   for (i = 0; i < 3; ++i) {
@@ -160,6 +160,17 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
         thr = bn_guard_max(c->spike_k * c->noise[i],
                            (i < 3 ? c->alpha_max_rps2 : c->jerk_max_mps3) * c->dt_nom_s);
         if (!(jump > thr)) continue;
+        /* the scale of the window's sample-to-sample changes: a vibration
+         * (an oscillation of a few samples' period) changes a lot from one
+         * sample to the next while its MAD may be small (at a quarter of
+         * the sample rate half the window sits near zero); for white noise
+         * median |d| = 0.6745 sqrt(2) sigma, hence 1.0483 */
+        for (j = 0; j + 1 < BN_GUARD_WIN; ++j)
+          dev[j] = bn_fabs(g->win[i][(g->head + j + 1) % BN_GUARD_WIN] -
+                           g->win[i][(g->head + j) % BN_GUARD_WIN]);
+        s = BN_R(1.0483) * bn_guard_median(dev, BN_GUARD_WIN - 1);
+        thr = bn_guard_max(thr, c->spike_k * s);
+        if (!(jump > thr)) continue;
         m = bn_guard_median(g->win[i], BN_GUARD_WIN);
         for (j = 0; j < BN_GUARD_WIN; ++j) dev[j] = bn_fabs(g->win[i][j] - m);
         s = BN_R(1.4826) * bn_guard_median(dev, BN_GUARD_WIN);
@@ -270,13 +281,12 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
 
 uint16_t bn_guard_stuck_count(double sigma_inc, double lsb, double p_false)
 {
-  double vd, p, n;
+  double p, n;
   if (!(sigma_inc > 0.0) || !(lsb > 0.0) || !(p_false > 0.0) || !(p_false < 1.0)) return 0;
   /* below half an LSB the noise no longer dithers the quantizer: a steady
    * input gives a steady or periodic output, and repeats are normal */
   if (sigma_inc < 0.5 * lsb) return 0;
-  vd = 2.0 * sigma_inc * sigma_inc + 0.5 * lsb * lsb;
-  p = erf(lsb / (2.0 * sqrt(2.0 * vd)));
+  p = erf(lsb / (2.0 * sqrt(2.0) * sigma_inc));
   if (!(p > 0.0) || !(p < 1.0)) return 0;
   n = 1.0 + ceil(log(p_false) / log(p));
   if (!(n <= 65535.0)) return 0;

@@ -76,7 +76,8 @@ typedef struct {
                               show (rad/s; default 0.1 deg/s) */
   bn_real gap_f_mps2;    /**< the same for the specific force (m/s^2; default 0.1) */
   uint8_t spike_mode;    /**< BN_GUARD_SPIKE_* (default BN_GUARD_SPIKE_REPLACE) */
-  bn_real spike_k;       /**< threshold in robust sigmas (1.4826 MAD) and noise sigmas (default 5) */
+  bn_real spike_k;       /**< threshold in robust sigmas (1.4826 MAD, 1.0483 median |diff|) and
+                              noise sigmas (default 8: the window of 9 makes them noisy) */
   bn_real alpha_max_rps2; /**< largest angular acceleration the tool makes (rad/s^2, default 10):
                                a rate change of alpha dt_nom per sample is motion, never a spike */
   bn_real jerk_max_mps3;  /**< the same for the specific force (m/s^3, default 200) */
@@ -150,8 +151,10 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg);
  *   with sigma_dyn = gap_w_rps (attitude) or gap_f_mps2 (velocity): the
  *   largest body axis bounds every local axis (a rotation's rows are unit).
  * @par Spike (Hampel, causal)
- *   m = median of the window, s = 1.4826 median|w - m|,
- *   thr = max(k s, k noise, alpha_max dt_nom | jerk_max dt_nom);
+ *   m = median of the window, s = 1.4826 median|w - m|, s_d = 1.0483
+ *   median|w_(j+1) - w_j| (the scale of its sample-to-sample changes: a
+ *   vibration's), thr = max(k s, k s_d, k noise, alpha_max dt_nom |
+ *   jerk_max dt_nom);
  *   suspect when |r - m| > thr and |r - r_prev| > thr (a step passes its
  *   second sample).  Pearson, "Outliers in process modeling and
  *   identification", IEEE TCST 10(1), 2002.
@@ -175,10 +178,13 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out);
  *         sigma < lsb / 2 (the noise no longer dithers the quantizer: a
  *         steady input repeats, or cycles, by itself), or n > 65535.
  * @par Model
- *   consecutive outputs differ by d = n_k - n_(k-1) + q_k - 2 q_(k-1) + q_(k-2)
- *   (quantization with the residual carried, q uniform): var d = 2 sigma^2 +
- *   lsb^2 / 2; a repeat is |d| < lsb / 2: p = erf(lsb / (2 sqrt(2 var d)));
- *   n = 1 + ceil(ln p_false / ln p).
+ *   the quantizer carries its residual r, so the output repeats when the
+ *   new input moves r + noise by less than half an LSB; the chance is
+ *   largest at r = 0: p = P(|n| < lsb/2) = erf(lsb / (2 sqrt(2) sigma)),
+ *   a bound on the stay probability of every sample whatever came before
+ *   (repeats cluster: at sigma = 0.53 LSB a Monte Carlo repeats 40 % of the
+ *   time but in runs of up to 22 in 4e5 samples, which an independent 40 %
+ *   would make in one such run out of 500); n = 1 + ceil(ln p_false / ln p).
  */
 uint16_t bn_guard_stuck_count(double sigma_inc, double lsb, double p_false);
 

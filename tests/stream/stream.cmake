@@ -17,12 +17,13 @@ target_compile_options(stream_error PRIVATE ${BN_CXX_WARNINGS})
 set(bn_stream_dir ${CMAKE_CURRENT_BINARY_DIR}/stream)
 file(MAKE_DIRECTORY ${bn_stream_dir})
 function(bn_stream_test name imu rpimu kind tol fa bounds offarg offbounds)
+  set(extra ${ARGN})
   add_test(NAME accuracy.stream_${name}
            COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DERR=$<TARGET_FILE:stream_error>
                    -DSCN=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/stream.scn -DDIR=${bn_stream_dir}
                    -DNAME=${name} -DIMU=${imu} -DRPIMU=${rpimu} -DSEED=5 -DKIND=${kind}
                    -DTOL=${tol} -DFA=${fa} "-DBOUNDS=${bounds}" "-DOFFARG=${offarg}"
-                   "-DOFFBOUNDS=${offbounds}"
+                   "-DOFFBOUNDS=${offbounds}" ${extra}
                    -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/scripts/fault_run.cmake)
   set_tests_properties(accuracy.stream_${name} PROPERTIES LABELS accuracy TIMEOUT 300)
 endfunction()
@@ -38,6 +39,14 @@ bn_stream_test(gappy ${d}/gappy.imu ln200 drop 0 1 "max_h<=0.3|max_up<=0.05"
 bn_stream_test(saturating ${d}/saturating.imu ${d}/saturating.imu sat 20 1 "end_h>=1" "" "")
 # a channel frozen for 0.5 s, rate 2e-4 per sample
 bn_stream_test(stuck ${d}/stuck.imu ln200 stuck 0 1 "max_h<=0.3|end_h<=0.08" "" "")
+# false alarms under vibration: the thesis's vibration test (five 2-min
+# vibrations at 6/6/20 g p-p, 30 min) at 400 Hz, no fault injected: the
+# spike test raised 28 false spikes (seed 2027) and 30 (seed 5, this test) in 2.4e5 vibrating samples x 6 channels
+# (measured; bound 60), no other class any
+bn_stream_test(vibration ln200 ln200 spike 60 0 "max_up<=0.05" "" ""
+               "-DSCN=${PROJECT_SOURCE_DIR}/data/imu/vibration_test.scn" -DCLEAN=1
+               "-DSIMARGS=--rate|400|--truth-rate|10|--conditions|${PROJECT_SOURCE_DIR}/data/imu/vibration_test.conditions.csv"
+               "-DRPARGS=--output-rate|10")
 
 # The CLI side (label cli): a gap shows as flag 64 in the row after it and
 # in the summary; an interval under half a nominal one, or over 1000, is

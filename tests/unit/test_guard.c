@@ -209,35 +209,52 @@ static void test_saturation(void)
   check_near("saturated samples", g.n_saturated, 3, 0, 0);
 }
 
-/* The stuck count against a Monte Carlo of its model (white noise plus a
- * quantizer that carries its residual), and the detection run length. */
+/* The stuck count against a Monte Carlo of the quantizer that carries its
+ * residual: at the LN-200 gyro's 400 Hz noise (0.53 LSB) and at 0.8 LSB,
+ * offsets on and off the grid, the longest run of one output in 4e5 samples
+ * stays below stuck_n at a false-alarm probability of 1e-6 per sample (over
+ * 4e5 samples a false alarm would then come with probability 0.4 at most,
+ * so the bound is tested where it bites: a model that assumed independent
+ * repeats, erf(lsb / (2 sqrt(2 var d))) with var d = 2 sigma^2 + lsb^2/2,
+ * gives n = 15 at 0.53 LSB, below the runs of 20 to 22 the Monte Carlo makes),
+ * and the repeat frequency is within the bound p. */
 static void test_stuck(void)
 {
   bn_test_rng rg = {77u, 0, 0.0};
-  const double lsb = 1.0, sigma = 0.8;
-  double resid = 0, prev = 0, p, n_rep = 0;
+  const double sig[2] = {0.53, 0.8}, off[2] = {0.0, 0.3};
   long k, N = 400000;
+  int a, b;
   uint16_t n;
   bn_guard_cfg c = cfg_plain(400.0);
   bn_guard g;
   bn_sample s, o;
   const double r[6] = {0.01, 0, 0, 0, 0, 9.8};
-  for (k = 0; k < N; ++k) {
-    double v = 0.3 + sigma * bn_test_randn(&rg) + resid, q = floor(v / lsb + 0.5) * lsb;
-    resid = v - q;
-    if (k > 0 && q == prev) n_rep += 1;
-    prev = q;
-  }
-  p = n_rep / (double)(N - 1);
-  n = bn_guard_stuck_count(sigma, lsb, 1e-9);
-  /* the model's p = erf(lsb / (2 sqrt(2 (2 sigma^2 + lsb^2/2)))); the
-   * uniform quantization errors are not normal: within 10 % of the MC */
-  check_near("repeat probability: model vs Monte Carlo",
-             erf(lsb / (2 * sqrt(2 * (2 * sigma * sigma + 0.5 * lsb * lsb)))), p, 0, 0.10);
-  /* the MC's own count: a false alarm below 1e-9 needs p^(n-1) < 1e-9 */
-  check_near("stuck count from the MC's p (within 2 repeats)", n,
-             1 + ceil(log(1e-9) / log(p)), 2, 0);
-  check_true("no noise: no test", bn_guard_stuck_count(0.0, lsb, 1e-9) == 0);
+  for (a = 0; a < 2; ++a)
+    for (b = 0; b < 2; ++b) {
+      double resid = 0, prev = 1e9, n_rep = 0, p;
+      long run = 1, longest = 1;
+      char label[96];
+      for (k = 0; k < N; ++k) {
+        double v = off[b] + sig[a] * bn_test_randn(&rg) + resid, q = floor(v + 0.5);
+        resid = v - q;
+        if (q == prev) {
+          n_rep += 1;
+          if (++run > longest) longest = run;
+        } else {
+          run = 1;
+        }
+        prev = q;
+      }
+      p = erf(1.0 / (2.0 * sqrt(2.0) * sig[a]));
+      n = bn_guard_stuck_count(sig[a], 1.0, 1e-6);
+      snprintf(label, sizeof label, "sigma %.2f LSB, offset %.1f: longest run %ld < stuck_n %u",
+               sig[a], off[b], longest, (unsigned)n);
+      check_true(label, longest < (long)n);
+      snprintf(label, sizeof label, "sigma %.2f LSB, offset %.1f: repeat frequency <= p", sig[a],
+               off[b]);
+      check_near(label, n_rep / (double)(N - 1), 0.5 * p, 0.5 * p, 0);
+    }
+  check_true("no noise: no test", bn_guard_stuck_count(0.0, 1.0, 1e-9) == 0);
   check_true("noise below half an LSB: no test", bn_guard_stuck_count(0.49, 1.0, 1e-9) == 0);
   c.spike_mode = BN_GUARD_SPIKE_OFF;
   c.stuck_n[3] = 5;

@@ -5,26 +5,36 @@
 # be larger (the action's measured effect, docs/reliability.md).
 #   BN ERR SCN DIR NAME IMU RPIMU SEED KIND(drop|spike|sat|stuck) TOL FA
 #   BOUNDS (stream_error bounds, e.g. max_h<=0.2|end_h<=0.1) [OFFARG OFFBOUNDS]
+#   [SIMARGS, RPARGS: more simulate / replay options, '|'-separated] [CLEAN=1: nothing of KIND
+#   injected, the test is of false alarms]
 string(REPLACE "|" ";" bounds "${BOUNDS}")
 set(site --lat 51.0794278 --lon -114.132858 --height 1106.6 --attitude 0.3,-0.2,97.675
          --zupt auto --height-aid 1106.6 --time-column --increments --rate 400)
-execute_process(COMMAND ${BN} simulate ${SCN} --imu ${IMU} --seed ${SEED} --time-column
+string(REPLACE "|" ";" simargs "${SIMARGS}")
+string(REPLACE "|" ";" rpargs "${RPARGS}")
+execute_process(COMMAND ${BN} simulate ${SCN} --imu ${IMU} --seed ${SEED} --time-column ${simargs}
                         -o ${DIR}/${NAME}.log --truth ${DIR}/${NAME}_truth.csv
                 RESULT_VARIABLE rc ERROR_VARIABLE serr)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "simulate failed (${rc}): ${serr}")
 endif()
 message(STATUS "${serr}")
-if(NOT serr MATCHES "IMU model: ([0-9]+) sensor samples dropped, ([0-9]+) spikes, ([0-9]+) saturated, ([0-9]+) stuck episodes")
+if(serr MATCHES "IMU model: ([0-9]+) sensor samples dropped, ([0-9]+) spikes, ([0-9]+) saturated, ([0-9]+) stuck episodes")
+  set(inj_drop ${CMAKE_MATCH_1})
+  set(inj_spike ${CMAKE_MATCH_2})
+  set(inj_sat ${CMAKE_MATCH_3})
+  set(inj_stuck ${CMAKE_MATCH_4})
+elseif(CLEAN)  # simulate prints no counts when it injected nothing
+  foreach(k drop spike sat stuck)
+    set(inj_${k} 0)
+  endforeach()
+else()
   message(FATAL_ERROR "no fault counts from simulate")
 endif()
-set(inj_drop ${CMAKE_MATCH_1})
-set(inj_spike ${CMAKE_MATCH_2})
-set(inj_sat ${CMAKE_MATCH_3})
-set(inj_stuck ${CMAKE_MATCH_4})
 
 function(replay out_var csv)
-  execute_process(COMMAND ${BN} replay ${DIR}/${NAME}.log ${site} --imu ${RPIMU} ${ARGN} -o ${csv}
+  execute_process(COMMAND ${BN} replay ${DIR}/${NAME}.log ${site} --imu ${RPIMU} ${rpargs} ${ARGN}
+                          -o ${csv}
                   RESULT_VARIABLE rc ERROR_VARIABLE rerr)
   message(STATUS "${rerr}")
   if(NOT rc EQUAL 0)
@@ -60,7 +70,7 @@ foreach(k drop spike sat stuck)
     set(fail "${fail} ${k}")
   endif()
 endforeach()
-if(NOT inj_${KIND} GREATER 0)
+if(NOT CLEAN AND NOT inj_${KIND} GREATER 0)
   set(fail "${fail} (the simulator injected no ${KIND} fault)")
 endif()
 if(fail)
