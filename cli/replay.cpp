@@ -927,10 +927,11 @@ int cmd_replay(int argc, char **argv)
       dt_acc += static_cast<double>(cs.dt_s);
     }
     if (!front_step(rec)) return fail(EXIT_DATA);
+    const std::uint32_t guarded = nav.guard.n_samples;
     st = bn_nav_step(&nav, &rec.s);
     if (nav.flags & BN_NAV_VIBRATING) ++n_vib;
     if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
-    if (st == BN_E_ARG || st == BN_E_NANINF || st == BN_E_RANGE) {  // the guard refused it
+    if (st < 0 && nav.guard.n_samples == guarded) {  // the guard refused the sample
       std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), rec.line_no,
                    guard_refusal(st, rec.dt_s, nav.guard.cfg).c_str());
       return fail(EXIT_DATA);
