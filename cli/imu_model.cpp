@@ -199,7 +199,10 @@ imu_output imu_model::apply(const double exact_dtheta[3], const double exact_dv[
     out.stuck_start = true;
   }
   if (stuck_left_ > 0) {
-    (stuck_ch_ < 3 ? out.dtheta : out.dv)[stuck_ch_ % 3] = stuck_val_;
+    if (stuck_ch_ < 3)
+      out.dtheta[stuck_ch_] = stuck_val_;
+    else
+      out.dv[stuck_ch_ - 3] = stuck_val_;
     out.stuck = true;
     --stuck_left_;
   }
