@@ -86,6 +86,7 @@ static void bn_nav_count(bn_nav *n, const bn_ekf_innov *inf, int k)
 bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
 {
   bn_sample s, gs;
+  bn_real dth_raw[3];
   const bn_sample *raw = &gs;
   bn_status st;
   const bn_earth *E;
@@ -124,7 +125,6 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
       if (n->vib_run < 255) n->vib_run++;
     } else {
       n->vib_run = 0;
-  n->lpf = NULL;
     }
     vib = (n->vib_run >= n->cfg.vib_blocks) ? (uint8_t)1 : (uint8_t)0;
     if (!vib) ka = kg = BN_R(1.0);
@@ -141,6 +141,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   if (n->vibrating) n->flags |= BN_NAV_VIBRATING;
   /* the optional low-pass sits behind the detector: it would hide the
    * vibration that must veto a ZUPT */
+  bn_v3_copy(dth_raw, s.dtheta_b);
   if (n->lpf) {
     st = bn_lpf_imu_step(n->lpf, &s, &s);
     if (st != BN_OK) return st;
@@ -153,7 +154,9 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   bn_v3_scale(s.dtheta_b, BN_R(1.0) / s.dt_s, n->w_b_rps);
   if (n->zupt.stationary) {
     n->flags |= BN_NAV_STATIONARY;
-    bn_v3_add(n->w_sum, s.dtheta_b, n->w_sum);
+    /* ZARU measures the rate at rest: the detector's unfiltered sample, not
+     * the low-pass's (which still decays from the last turn) */
+    bn_v3_add(n->w_sum, dth_raw, n->w_sum);
     n->w_T += s.dt_s;
   } else {
     bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
