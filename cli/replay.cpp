@@ -16,6 +16,7 @@
 #include "aiding.h"
 #include "imu_spec.h"
 #include "commands.h"
+#include "csv_out.h"
 #include "frontend.h"
 #include "ln200_log.h"
 #include "local_frame.h"
@@ -831,7 +832,7 @@ int cmd_replay(int argc, char **argv)
     std::vector<column> fc = filter_columns();
     cols.insert(cols.end(), fc.begin(), fc.end());
   }
-  table_writer w(out, cols);
+  csv_writer w(out, cols);  // table_writer's bytes, faster (csv_out.h)
   w.header();
   double row[kMaxCols];
   // Post-processing keeps the forward rows in a spool for a second pass.

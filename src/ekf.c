@@ -157,30 +157,61 @@ static void bn_mat_mul(int n, bn_real A[BN_EKF_NMAX][BN_EKF_NMAX],
   }
 }
 
-/* out = A B^T (out must not alias A or B) */
-static void bn_mat_mul_bt(int n, bn_real A[BN_EKF_NMAX][BN_EKF_NMAX],
-                          bn_real B[BN_EKF_NMAX][BN_EKF_NMAX],
-                          bn_real out[BN_EKF_NMAX][BN_EKF_NMAX])
+/* The column indices of the non-zeros of row i of A (leading n); returns
+ * their count.  Built per row where it is used, so the lists cost 21 bytes
+ * of stack, not 21 x 21 (the firmware's stack budget, docs/firmware.md). */
+static int bn_row_nz(int n, const bn_real *a, uint8_t idx[BN_EKF_NMAX])
 {
-  int i, j, k;
-  for (i = 0; i < n; ++i)
-    for (j = 0; j < n; ++j) {
-      bn_real s = BN_R(0.0);
-      for (k = 0; k < n; ++k) s += A[i][k] * B[j][k];
-      out[i][j] = s;
-    }
+  int k, c = 0;
+  for (k = 0; k < n; ++k)
+    if (a[k] != BN_R(0.0)) idx[c++] = (uint8_t)k;
+  return c;
 }
 
-static void bn_sym_floor(bn_ekf *f)
+/* out = A B for the leading n x n blocks over A's non-zeros (out must not
+ * alias A or B).  Skipping A's zeros changes no bit: the dense sum only
+ * adds exact zeros. */
+static void bn_mat_mul_nz(int n, bn_real (*A)[BN_EKF_NMAX], bn_real (*B)[BN_EKF_NMAX],
+                          bn_real (*restrict out)[BN_EKF_NMAX])
 {
-  int i, j, n = f->n;
+  uint8_t idx[BN_EKF_NMAX];
+  int i, j, m, c;
   for (i = 0; i < n; ++i) {
-    for (j = i + 1; j < n; ++j) {
-      bn_real m = BN_R(0.5) * (f->P[i][j] + f->P[j][i]);
-      f->P[i][j] = f->P[j][i] = m;
+    bn_real *restrict o = out[i];
+    c = bn_row_nz(n, A[i], idx);
+    for (j = 0; j < n; ++j) o[j] = BN_R(0.0);
+    for (m = 0; m < c; ++m) {
+      const bn_real *restrict b = B[idx[m]];
+      bn_real a = A[i][idx[m]];
+      for (j = 0; j < n; ++j) o[j] += a * b[j];
     }
-    if (f->P[i][i] < f->cfg.floor_var[i]) f->P[i][i] = f->cfg.floor_var[i];
   }
+}
+
+/* out = A B^T where the result is known to be symmetric (A = Phi W with W
+ * symmetric, B = Phi): the upper triangle is computed over B's non-zeros
+ * per row, and mirrored (out must not alias A or B). */
+static void bn_mat_mul_bt_sym(int n, bn_real (*A)[BN_EKF_NMAX], bn_real (*B)[BN_EKF_NMAX],
+                              bn_real (*restrict out)[BN_EKF_NMAX])
+{
+  uint8_t idx[BN_EKF_NMAX];
+  int i, j, m, c;
+  for (j = 0; j < n; ++j) {
+    c = bn_row_nz(n, B[j], idx);
+    for (i = 0; i <= j; ++i) {
+      bn_real s = BN_R(0.0);
+      for (m = 0; m < c; ++m) s += A[i][idx[m]] * B[j][idx[m]];
+      out[i][j] = out[j][i] = s;
+    }
+  }
+}
+
+/* per-state variance floors (P is kept exactly symmetric by construction) */
+static void bn_floor_diag(bn_ekf *f)
+{
+  int i;
+  for (i = 0; i < f->n; ++i)
+    if (f->P[i][i] < f->cfg.floor_var[i]) f->P[i][i] = f->cfg.floor_var[i];
 }
 
 static void bn_set_skew(bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int r, int c, const bn_real v[3],
@@ -242,14 +273,14 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j) Cm[i][j] = a->C_dt[i][j] / T;
   for (i = 0; i < 3; ++i)
-    for (j = 0; j < 3; ++j) {
+    for (j = i; j < 3; ++j) { /* upper triangle, mirrored: P stays exactly symmetric */
       bn_real sv = BN_R(0.0), sa = BN_R(0.0);
       for (k = 0; k < 3; ++k) {
         sv += Cm[i][k] * BN_SQ(c->vrw_mps_rts[k]) * Cm[j][k];
         sa += Cm[i][k] * BN_SQ(c->arw_rad_rts[k]) * Cm[j][k];
       }
-      Qv[i][j] = sv * T * f->q_scale_a;
-      Qa[i][j] = sa * T * f->q_scale_g;
+      Qv[i][j] = Qv[j][i] = sv * T * f->q_scale_a;
+      Qa[i][j] = Qa[j][i] = sa * T * f->q_scale_g;
     }
   /* W = P + Qd/2 */
   for (i = 0; i < n; ++i)
@@ -264,9 +295,12 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     f->W[BN_EKF_BG + i][BN_EKF_BG + i] +=
         BN_R(0.5) * (BN_R(2.0) * BN_SQ(c->bg_sigma_rps[i]) / c->bg_tau_s[i] + f->q_bg_extra) * T;
   }
-  /* P = Phi W Phi^T + Qd/2 (F is free now: reuse it as workspace) */
-  bn_mat_mul(n, f->Phi, f->W, f->F);
-  bn_mat_mul_bt(n, f->F, f->Phi, f->P);
+  /* P = Phi W Phi^T + Qd/2 (F is free now: reuse it as workspace).  Phi is
+   * sparse (the bias rows are diagonal; about half of the 15 x 15 entries
+   * are zero) and the product symmetric: both are used, which is what
+   * makes the prediction cost a third of the dense one (docs/benchmarks.md) */
+  bn_mat_mul_nz(n, f->Phi, f->W, f->F);
+  bn_mat_mul_bt_sym(n, f->F, f->Phi, f->P);
   for (i = 0; i < 3; ++i) {
     for (j = 0; j < 3; ++j) {
       f->P[BN_EKF_VEL + i][BN_EKF_VEL + j] += BN_R(0.5) * Qv[i][j];
@@ -290,7 +324,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
       for (i = 0; i < n; ++i) f->x[i] = xn[i];
     }
   }
-  bn_sym_floor(f);
+  bn_floor_diag(f);
   {
     bn_ekf_accum z = {0};
     f->acc = z;
@@ -318,8 +352,9 @@ void bn_ekf_inflate(bn_ekf *f, int i, bn_real var_add)
 bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_real R,
                         bn_real gate, bn_ekf_innov *info)
 {
-  int n = f->n, i, j;
-  bn_real u[BN_EKF_NMAX], K[BN_EKF_NMAX], ah[BN_EKF_NMAX];
+  int n = f->n, i, j, m, nh = 0;
+  uint8_t hnz[BN_EKF_NMAX];
+  bn_real u[BN_EKF_NMAX], K[BN_EKF_NMAX], g[BN_EKF_NMAX];
   bn_real S, nu, hx = BN_R(0.0), ratio;
   bn_ekf_innov dummy;
   if (!info) info = &dummy;
@@ -327,14 +362,19 @@ bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_r
   if (!bn_isfinite(z) || !bn_isfinite(R)) return info->status = BN_E_NANINF;
   if (!(R > BN_R(0.0))) return info->status = BN_E_ARG;
   if (!(gate > BN_R(0.0))) gate = f->cfg.gate;
+  /* h is sparse (ZUPT, height: one non-zero; ZARU: four; axial speed:
+   * six): u = P h and h x over its non-zeros only (the dense sums only add
+   * exact zeros, so no bit changes) */
+  for (j = 0; j < n; ++j)
+    if (h[j] != BN_R(0.0)) hnz[nh++] = (uint8_t)j;
   for (i = 0; i < n; ++i) {
     bn_real s = BN_R(0.0);
-    for (j = 0; j < n; ++j) s += f->P[i][j] * h[j];
+    for (m = 0; m < nh; ++m) s += f->P[i][hnz[m]] * h[hnz[m]];
     u[i] = s;
-    hx += h[i] * f->x[i];
   }
+  for (m = 0; m < nh; ++m) hx += h[hnz[m]] * f->x[hnz[m]];
   S = R;
-  for (i = 0; i < n; ++i) S += h[i] * u[i];
+  for (m = 0; m < nh; ++m) S += h[hnz[m]] * u[hnz[m]];
   nu = z - hx;
   info->innov = nu;
   info->innov_var = S;
@@ -349,18 +389,22 @@ bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_r
     K[i] = u[i] / S;
     f->x[i] += K[i] * nu;
   }
-  /* Joseph form in O(n^2): A = (I - K h) P = P - K u^T; a = A h;
-   * P = A (I - K h)^T + R K K^T = A - a K^T + R K K^T */
-  for (i = 0; i < n; ++i)
-    for (j = 0; j < n; ++j) f->P[i][j] -= K[i] * u[j];
+  /* Joseph form, P = (I - K h) P (I - K h)^T + R K K^T, expanded for a
+   * symmetric P with u = P h and S = h u + R:
+   *   P = P - K u^T - u K^T + S K K^T.
+   * As in the Joseph form, a rounding error dK in K enters only to second
+   * order (the terms in dK cancel, leaving S dK dK^T); the expansion is
+   * symmetric by construction, so one triangle is computed and mirrored
+   * (O(n^2 / 2) instead of three n^2 passes and a symmetrisation).  With
+   * g = S K - u (rounding-sized) it is P_ij += g_i K_j - K_i u_j. */
+  for (i = 0; i < n; ++i) g[i] = S * K[i] - u[i];
   for (i = 0; i < n; ++i) {
-    bn_real s = BN_R(0.0);
-    for (j = 0; j < n; ++j) s += f->P[i][j] * h[j];
-    ah[i] = s;
+    bn_real gi = g[i], ki = K[i];
+    bn_real *restrict Pi = f->P[i];
+    for (j = i; j < n; ++j) Pi[j] += gi * K[j] - ki * u[j];
+    for (j = i + 1; j < n; ++j) f->P[j][i] = Pi[j];
   }
-  for (i = 0; i < n; ++i)
-    for (j = 0; j < n; ++j) f->P[i][j] += -ah[i] * K[j] + R * K[i] * K[j];
-  bn_sym_floor(f);
+  bn_floor_diag(f);
   f->n_update++;
   return info->status = BN_OK;
 }

@@ -105,8 +105,22 @@ bn_status bn_flp_step(bn_flp *f, bn_real u, bn_real *u_hat, bn_real *err)
     return BN_FLAGGED;
   }
   h = f->hist + f->head; /* h[k-1] = x(n-k) */
-  xh = BN_R(0.0);
-  for (k = 0; k < M; ++k) xh += f->w[k] * h[k];
+  {
+    /* four partial sums: a single running sum waits for each addition in
+     * turn (latency-bound, and not vectorised without reassociation);
+     * four independent ones run in parallel.  The order of the additions
+     * changes, so xh changes in its last bits. */
+    bn_real s0 = BN_R(0.0), s1 = BN_R(0.0), s2 = BN_R(0.0), s3 = BN_R(0.0);
+    const bn_real *w = f->w;
+    for (k = 0; k + 4u <= M; k += 4u) {
+      s0 += w[k] * h[k];
+      s1 += w[k + 1u] * h[k + 1u];
+      s2 += w[k + 2u] * h[k + 2u];
+      s3 += w[k + 3u] * h[k + 3u];
+    }
+    for (; k < M; ++k) s0 += w[k] * h[k];
+    xh = (s0 + s1) + (s2 + s3);
+  }
   e = x - xh;
   if (!bn_isfinite(e)) {
     for (k = 0; k < M; ++k) f->w[k] = BN_R(0.0);

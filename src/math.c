@@ -90,16 +90,22 @@ void bn_q_rotate(const bn_real q[4], const bn_real v[3], bn_real out[3])
 void bn_q_from_rotvec(const bn_real rv[3], bn_real q[4])
 {
   bn_real a2 = bn_v3_dot(rv, rv);
-  bn_real a = bn_sqrt(a2);
   bn_real c, s; /* s = sin(a/2)/a */
-  if (a < BN_R(0.05)) {
+  if (a2 < BN_R(2.5e-3)) { /* a < 0.05; the square root only where needed */
     /* Taylor series to a^6: the first omitted terms, a^8/10321920 and
      * a^8/185794560, are below 4e-17 relative for a < 0.05 (a 400 Hz
-     * sample at 1000 deg/s is 0.044 rad), and cheaper than sin and cos */
-    bn_real a4 = a2 * a2;
-    c = BN_R(1.0) - a2 / BN_R(8.0) + a4 / BN_R(384.0) - a4 * a2 / BN_R(46080.0);
-    s = BN_R(0.5) - a2 / BN_R(48.0) + a4 / BN_R(3840.0) - a4 * a2 / BN_R(645120.0);
+     * sample at 1000 deg/s is 0.044 rad), and cheaper than sin and cos.
+     * Horner form: no a^4 or a^6 is formed.  Written as a sum of powers it
+     * underflowed in float: the per-step Earth-rate turn (a ~ 2e-7 rad at
+     * 400 Hz) gives a^6 ~ 4e-41, a subnormal, which x86 handles in
+     * microcode; that made the float bn_mech_step slower than the double
+     * one (docs/benchmarks.md). */
+    c = BN_R(1.0) - a2 * (BN_R(1.0) / BN_R(8.0) -
+                          a2 * (BN_R(1.0) / BN_R(384.0) - a2 * (BN_R(1.0) / BN_R(46080.0))));
+    s = BN_R(0.5) - a2 * (BN_R(1.0) / BN_R(48.0) -
+                          a2 * (BN_R(1.0) / BN_R(3840.0) - a2 * (BN_R(1.0) / BN_R(645120.0))));
   } else {
+    bn_real a = bn_sqrt(a2);
     c = bn_cos(BN_R(0.5) * a);
     s = bn_sin(BN_R(0.5) * a) / a;
   }

@@ -191,11 +191,14 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
      * (w dt)^2 g / 6 ~ 5e-4 m/s per step. */
     bn_real th2 = bn_v3_dot(s->dtheta_b, s->dtheta_b), a, b;
     if (th2 < BN_R(2.5e-3)) {
-      /* series to th^6 for th < 0.05: omitted terms < 1e-17 relative */
-      bn_real th4 = th2 * th2;
-      a = BN_R(0.5) - th2 / BN_R(24.0) + th4 / BN_R(720.0) - th4 * th2 / BN_R(40320.0);
-      b = BN_R(1.0) / BN_R(6.0) - th2 / BN_R(120.0) + th4 / BN_R(5040.0) -
-          th4 * th2 / BN_R(362880.0);
+      /* series to th^6 for th < 0.05: omitted terms < 1e-17 relative.
+       * Horner form, as in bn_q_from_rotvec: th^6 of a resting tool's
+       * 400 Hz increment (~2e-7 rad) is a float subnormal */
+      a = BN_R(0.5) - th2 * (BN_R(1.0) / BN_R(24.0) -
+                             th2 * (BN_R(1.0) / BN_R(720.0) - th2 * (BN_R(1.0) / BN_R(40320.0))));
+      b = BN_R(1.0) / BN_R(6.0) -
+          th2 * (BN_R(1.0) / BN_R(120.0) -
+                 th2 * (BN_R(1.0) / BN_R(5040.0) - th2 * (BN_R(1.0) / BN_R(362880.0))));
     } else {
       bn_real th = bn_sqrt(th2);
       a = (BN_R(1.0) - bn_cos(th)) / th2;
@@ -294,9 +297,14 @@ bn_status bn_mech_step(bn_mech *m, const bn_sample *s)
         r[3] = -r[3];
       }
       bn_v3_copy(x.q_lo, r + 1);
-      if (bn_v3_norm(x.q_lo) >= BN_MECH_FOLD) bn_nav_state_fold(&x);
+      if (bn_v3_dot(x.q_lo, x.q_lo) >= BN_MECH_FOLD * BN_MECH_FOLD) bn_nav_state_fold(&x);
     }
   }
+  /* In the exact update q_b2l changes only in the fold, which normalises
+   * it; normalising it again every step looks redundant, but in float it
+   * moves q_b2l by an ulp now and then, and the float golden files
+   * (tests/golden) were made with it: dropping it moved the 1 Hz sample's
+   * height by 0.03 m (tolerance 0.002 m). Kept. */
   if (bn_q_normalize(x.q_b2l) != BN_OK) return BN_E_STATE;
 
   /* ---- position: trapezoid rule on the start and end velocities ---- */

@@ -62,7 +62,7 @@ static bn_real bn_dead(bn_real e, bn_real tol)
 
 int bn_zupt_step(bn_zupt *z, const bn_sample *s)
 {
-  bn_real f[3], w[3], inv;
+  bn_real f[3], w[3], inv, nf, nw;
   int i;
   if (!(s->dt_s > BN_R(0.0))) return BN_E_ARG;
   if (!bn_isfinite(s->dt_s)) return BN_E_NANINF;
@@ -72,14 +72,16 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
     w[i] = s->dtheta_b[i] * inv;
     if (!bn_isfinite(f[i]) || !bn_isfinite(w[i])) return BN_E_NANINF;
   }
+  nf = bn_v3_norm(f); /* each magnitude once: three uses below */
+  nw = bn_v3_norm(w);
   if (z->k == 0) {
     bn_v3_copy(z->f0, f);
     bn_v3_copy(z->w0, w);
-    z->m0f = bn_v3_norm(f);
-    z->m0w = bn_v3_norm(w);
+    z->m0f = nf;
+    z->m0w = nw;
   }
   {
-    bn_real df = bn_v3_norm(f) - z->m0f, dw = bn_v3_norm(w) - z->m0w;
+    bn_real df = nf - z->m0f, dw = nw - z->m0w;
     z->smf += df;
     z->smf2 += df * df;
     z->smw += dw;
@@ -100,8 +102,8 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
      * that starts within a block would otherwise be taken for rest until
      * the block ends (at 1 Hz, up to 4 s of wrong ZUPTs). */
     const bn_zupt_cfg *c = &z->cfg;
-    bn_real ef = bn_dead(bn_v3_norm(f) - c->g_mps2, c->tol_f_mps2) / c->sf_mps2;
-    bn_real ew = bn_dead(bn_v3_norm(w) - c->we_rps, c->tol_w_rps) / c->sw_rps;
+    bn_real ef = bn_dead(nf - c->g_mps2, c->tol_f_mps2) / c->sf_mps2;
+    bn_real ew = bn_dead(nw - c->we_rps, c->tol_w_rps) / c->sw_rps;
     if (ef * ef + ew * ew > BN_R(49.0)) {
       z->stationary = 0;
       z->run = 0;
