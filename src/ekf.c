@@ -354,7 +354,7 @@ bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_r
 {
   int n = f->n, i, j, m, nh = 0;
   uint8_t hnz[BN_EKF_NMAX];
-  bn_real u[BN_EKF_NMAX], K[BN_EKF_NMAX], g[BN_EKF_NMAX];
+  bn_real u[BN_EKF_NMAX], K[BN_EKF_NMAX], ah[BN_EKF_NMAX];
   bn_real S, nu, hx = BN_R(0.0), ratio;
   bn_ekf_innov dummy;
   if (!info) info = &dummy;
@@ -389,21 +389,26 @@ bn_status bn_ekf_update(bn_ekf *f, const bn_real h[BN_EKF_NMAX], bn_real z, bn_r
     K[i] = u[i] / S;
     f->x[i] += K[i] * nu;
   }
-  /* Joseph form, P = (I - K h) P (I - K h)^T + R K K^T, expanded for a
-   * symmetric P with u = P h and S = h u + R:
-   *   P = P - K u^T - u K^T + S K K^T.
-   * As in the Joseph form, a rounding error dK in K enters only to second
-   * order (the terms in dK cancel, leaving S dK dK^T); the expansion is
-   * symmetric by construction, so one triangle is computed and mirrored
-   * (O(n^2 / 2) instead of three n^2 passes and a symmetrisation).  With
-   * g = S K - u (rounding-sized) it is P_ij += g_i K_j - K_i u_j. */
-  for (i = 0; i < n; ++i) g[i] = S * K[i] - u[i];
+  /* Joseph form in O(n^2): A = (I - K h) P = P - K u^T; a = A h (over h's
+   * non-zeros); P = A (I - K h)^T + R K K^T = A - a K^T + R K K^T, then
+   * symmetrised.  (Tried: the same form expanded for a symmetric P,
+   * P - K u^T - u K^T + S K K^T on one triangle, 2.5x fewer instructions;
+   * but in float it rounds worse -- the lab tutorial's end error moved from
+   * 13.2 to 14.3 m against 13.1 m in double -- so this evaluation stays.) */
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->P[i][j] -= K[i] * u[j];
   for (i = 0; i < n; ++i) {
-    bn_real gi = g[i], ki = K[i];
-    bn_real *restrict Pi = f->P[i];
-    for (j = i; j < n; ++j) Pi[j] += gi * K[j] - ki * u[j];
-    for (j = i + 1; j < n; ++j) f->P[j][i] = Pi[j];
+    bn_real s = BN_R(0.0);
+    for (m = 0; m < nh; ++m) s += f->P[i][hnz[m]] * h[hnz[m]];
+    ah[i] = s;
   }
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) f->P[i][j] += -ah[i] * K[j] + R * K[i] * K[j];
+  for (i = 0; i < n; ++i)
+    for (j = i + 1; j < n; ++j) {
+      bn_real mm = BN_R(0.5) * (f->P[i][j] + f->P[j][i]);
+      f->P[i][j] = f->P[j][i] = mm;
+    }
   bn_floor_diag(f);
   f->n_update++;
   return info->status = BN_OK;

@@ -2,7 +2,8 @@
  * bench_core: ns per call of every per-sample and per-epoch core function,
  * one table, double or float build.  A benchmark program, not a test.
  *
- *   build/dbl/tests/bench_core            every case, best of 5 runs each
+ *   build/dbl/tests/bench_core            every case, best of 5 runs each,
+ *                                         in CPU time (the machine is shared)
  *   build/dbl/tests/bench_core CASE N     exactly N calls of CASE's
  *                                         function, untimed: the driver of
  *                                         tests/bench/callgrind.sh, which
@@ -32,7 +33,7 @@
 #include "borenav/bn_nav.h"
 #include "bench_clock.h"
 
-#define now_s bench_now_s
+#define now_s bench_cpu_s /* CPU time: the machine is shared */
 
 #define NS 64 /* input samples, cycled */
 static bn_sample g_s[NS];
@@ -186,6 +187,19 @@ static double c_zupt(long n)
   return t0;
 }
 
+/* the cost of one clock reading, taken off the cases timed call by call */
+static double g_clock_s;
+
+static void calibrate_clock(void)
+{
+  int i;
+  g_clock_s = 1.0;
+  for (i = 0; i < 2000; ++i) {
+    double t0 = now_s(), d = now_s() - t0;
+    if (d < g_clock_s) g_clock_s = d;
+  }
+}
+
 /* ---- the filter ---- */
 static bn_ekf g_f, g_f0;
 static bn_nav_state g_x;
@@ -236,7 +250,7 @@ static double c_predict(long n, int scale)
     if ((k & 63) == 63) g_f = g_f0; /* keep P representative */
     t0 = now_s();
     bn_ekf_predict(&g_f, &g_x, E);
-    T += now_s() - t0;
+    T += now_s() - t0 - g_clock_s;
   }
   g_sink += (double)g_f.P[0][0];
   return T;
@@ -301,7 +315,7 @@ static double c_feedback(long n)
     bn_ekf_update_zupt(&g_f, &g_x, BN_R(0.001), NULL);
     t0 = now_s();
     bn_ekf_feedback(&g_f, &g_x, E);
-    T += now_s() - t0;
+    T += now_s() - t0 - g_clock_s;
     g_x.v_l[0] = BN_R(2e-4);
     if ((k & 63) == 63) g_f = g_f0;
   }
@@ -387,8 +401,10 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_core: no case '%s' (bench_core --list)\n", argv[1]);
     return 2;
   }
-  printf("bench_core: bn_real = %s; ns per call, best of 5 runs\n",
-         BN_REAL_IS_FLOAT ? "float" : "double");
+  calibrate_clock();
+  printf("bench_core: bn_real = %s; ns of CPU time per call, best of 5 runs "
+         "(clock reading %.0f ns, taken off predict and feedback)\n",
+         BN_REAL_IS_FLOAT ? "float" : "double", g_clock_s * 1e9);
   for (i = 0; i < NCASES; ++i) {
     double best = 1e30;
     for (r = 0; r < 5; ++r) {
