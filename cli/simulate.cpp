@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "imu_conditions.h"
 #include "imu_model.h"
+#include "option_check.h"
 #include "scenario.h"
 #include "sim_sensor.h"
 #include "table_io.h"
@@ -106,11 +107,6 @@ struct output {
   }
 };
 
-bool parse_pos(const char *s, double &v)
-{
-  return parse_double(s, s + std::strlen(s), v) && v > 0.0;
-}
-
 // n such that a / b = n (integer within 1e-9), or 0
 long ratio(double a, double b)
 {
@@ -120,8 +116,13 @@ long ratio(double a, double b)
 
 }  // namespace
 
-int cmd_simulate(int argc, char **argv)
+int cmd_simulate(int argc_in, char **argv_in)
 {
+  // --name=value as --name value (option_check.h)
+  inline_args args(argc_in, argv_in, {"--help", "--list-presets", "--print-scenario", "--print-imu", "--time-column"});
+  if (!args.ok()) return args.refuse("simulate");
+  const int argc = args.argc();
+  char **argv = args.argv();
   std::string scen_path, preset, imu = "ideal", log_path, truth_path, depth_path, form;
   std::string cond_path;
   unsigned long long seed = 1;
@@ -156,9 +157,9 @@ int cmd_simulate(int argc, char **argv)
       if (!(v = val(a.c_str()))) return EXIT_USAGE;
       double x = 0;
       bool num = a == "--rate" || a == "--truth-rate" || a == "--depth-rate";
-      if (num && !parse_pos(v, x)) {
-        std::fprintf(stderr, "borenav simulate: %s '%s': expected a positive number (Hz)\n",
-                     a.c_str(), v);
+      std::string nerr;
+      if (num && !number_in(a, v, 0, true, 1e5, false, "Hz", x, nerr)) {
+        std::fprintf(stderr, "borenav simulate: %s\n", nerr.c_str());
         return EXIT_USAGE;
       }
       if (a == "--preset") preset = v;
@@ -321,7 +322,7 @@ int cmd_simulate(int argc, char **argv)
 
   std::unique_ptr<sim::imu_model> model(new sim::ideal_imu);
   std::unique_ptr<imu_model> err_model(with_errors ? new imu_model(spec, seed) : nullptr);
-  long n_drop = 0, n_spike = 0, n_sat = 0;
+  long n_drop = 0, n_spike = 0, n_sat = 0, n_stuck = 0;
   sim::sensor sn(*sc.traj, *bn_earth_wgs84(), sc.lat_rad, sc.lon_rad, sc.h_m);
 
   std::fprintf(olog.f,
@@ -417,6 +418,7 @@ int cmd_simulate(int argc, char **argv)
         const imu_output o = err_model->apply(xt, xv, sb - sa, sb, sched.at(sa, sb));
         n_spike += o.spike;
         n_sat += o.saturated;
+        n_stuck += o.stuck_start;
         if (o.dropped) {
           ++n_drop;
           continue;
@@ -451,10 +453,10 @@ int cmd_simulate(int argc, char **argv)
     std::fprintf(stderr, "borenav simulate: write error: %s\n", std::strerror(errno));
     return EXIT_IO;
   }
-  if (with_errors && (n_drop || n_spike || n_sat))
+  if (with_errors && (n_drop || n_spike || n_sat || n_stuck))
     std::fprintf(stderr,
                  "borenav simulate: IMU model: %ld sensor samples dropped, %ld spikes, %ld "
-                 "saturated\n", n_drop, n_spike, n_sat);
+                 "saturated, %ld stuck episodes\n", n_drop, n_spike, n_sat, n_stuck);
   if (flagged)
     std::fprintf(stderr,
                  "borenav simulate: note: %ld truth rows have pitch within 0.06 deg of +-90 deg "

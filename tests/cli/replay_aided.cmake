@@ -24,9 +24,9 @@ bn_replay_expect(aided_schedule_reversed 1 "reversed\\.csv:3: t_end_s must be af
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/reversed.csv")
 bn_replay_expect(aided_schedule_columns 1 "nocols\\.csv:1: needs the columns t_start_s,t_end_s"
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/nocols.csv")
-bn_replay_expect(aided_schedule_missing 1 "no_such\\.csv:0: cannot open"
+bn_replay_expect(aided_schedule_missing 3 "no_such\\.csv:0: cannot open"
                  "${bn_sample_log}|${bn_start}|--zupt|${bn_aid_dir}/no_such.csv")
-bn_replay_expect(aided_height_backwards 1 "height_back\\.csv:4: t_s must increase"
+bn_replay_expect(aided_height_backwards 1 "height_back\\.csv:4: t_s = 5 does not increase \\(line 3 has 10\\)"
                  "${bn_sample_log}|${bn_start}|--height-aid|${bn_aid_dir}/height_back.csv")
 
 # the filter's columns follow the trajectory's, and the summary accounts for its updates
@@ -34,7 +34,7 @@ add_test(NAME cli.replay.aided_columns
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:borenav_cli>
                  "-DARGS=replay|${bn_sample_log}|${bn_start}|--zupt|auto|--height-aid|1106.6|--output-rate|0.01"
                  -DWANT_RC=0
-                 "-DOUT_RE=^t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,pitch_deg,roll_deg,azimuth_deg,sigma_e_m,sigma_n_m,sigma_u_m,sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,sigma_azimuth_deg,stationary,zupt_ratio,zaru_ratio,height_ratio\n"
+                 "-DOUT_RE=^t_s,lat_deg,lon_deg,h_m,east_m,north_m,up_m,ve_mps,vn_mps,vu_mps,pitch_deg,roll_deg,azimuth_deg,sigma_e_m,sigma_n_m,sigma_u_m,sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,sigma_azimuth_deg,stationary,zupt_ratio,zaru_ratio,height_ratio,flags\n"
                  "-DERR_RE=filter: 1500 predictions, [0-9]+ ZUPT epochs, [0-9]+ ZARU, 1500 height updates"
                  -P ${CMAKE_CURRENT_LIST_DIR}/scripts/expect.cmake)
 set_tests_properties(cli.replay.aided_columns PROPERTIES LABELS cli)
