@@ -24,7 +24,7 @@ namespace bn {
 namespace {
 
 const double kPi = 3.14159265358979323846;
-const double D2R = kPi / 180.0, R2D = 180.0 / kPi;
+const double D2R = kPi / 180.0;
 
 const char *const kUsage =
     "usage: borenav plot FILE.csv... [-o OUT.svg] [--kind KIND] [options]\n";
