@@ -15,8 +15,9 @@ const double kR2D = 180.0 / 3.14159265358979323846, kD2R = 3.1415926535897932384
 
 station_builder::station_builder(const bn_survey_tool &tool, const tie_on &tie, double lat0_rad,
                                  double h0_m)
-    : tool_(tool), tie_(tie), lat0_(lat0_rad), h0_(h0_m)
+    : tool_(tool), tie_(tie), lat0_(lat0_rad)
 {
+  (void)h0_m;  // part of the interface; the stations do not need the start height
   std::memset(&snap_, 0, sizeof snap_);
 }
 

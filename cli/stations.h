@@ -59,7 +59,7 @@ class station_builder {
   void close(const bn_nav &nav);
   bn_survey_tool tool_;
   tie_on tie_;
-  double lat0_, h0_;
+  double lat0_;
   bool in_ = false;
   std::size_t n_in_ = 0;
   double t_last_ = 0, md_last_ = 0, ins_last_[3] = {0, 0, 0};
