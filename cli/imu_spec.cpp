@@ -297,6 +297,15 @@ std::string imu_spec_format(const imu_spec &spec)
   for (const key_def &d : keys) {
     if (d.key.size() > 16 && d.key.compare(d.key.size() - 16, 16, ".misalign_arcsec") == 0)
       continue;  // urad form written instead
+    if (d.kind != 's') {
+      // A value outside the key's range can only be a zero of the built-in
+      // ideal spec (a tau, LSB or range of a term that is off): the parser
+      // would refuse it, and leaving the key out reads back the same zero.
+      bool valid = true;
+      for (int i = 0; i < d.n; ++i)
+        if (d.lo_open ? !(d.v[i] > d.lo) : !(d.v[i] >= d.lo)) valid = false;
+      if (!valid) continue;
+    }
     out += d.key + " = ";
     if (d.kind == 's') {
       out += *d.sw ? "on" : "off";
