@@ -80,7 +80,8 @@ static void bn_nav_count(bn_nav *n, const bn_ekf_innov *inf, int k)
 
 bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
 {
-  bn_sample s;
+  bn_sample s, u;
+  bn_nav_state x_before;
   bn_status st;
   const bn_earth *E;
   if (!n || !raw) return BN_E_ARG;
@@ -97,10 +98,24 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
     bn_ekf_compensate(&n->ekf, raw, &s);
   else
     s = *raw;
+  /* the optional low-pass sits behind the detector (it would hide the
+   * vibration that must veto a ZUPT): the detector gets the unfiltered
+   * sample u, the mechanization the filtered s */
+  u = s;
+  if (n->lpf) {
+    st = bn_lpf_imu_step(n->lpf, &s, &s);
+    if (st != BN_OK) return st;
+  }
+  /* 4. mechanization first: a sample it refuses (BN_E_STATE, its state
+   *    restored) must not reach the detector or the filter's sums either,
+   *    or the next prediction takes it and the filter never recovers */
+  x_before = n->mech.x;
+  st = bn_mech_step(&n->mech, &s);
+  if (st != BN_OK) return st;
   /* 2. stationary detector on the compensated, unfiltered sample; each
    *    completed block also measures the sensor noise, which sets the
    *    filter's process noise (vibration: thesis sec. 3.3) */
-  if (bn_zupt_step(&n->zupt, &s) == 1 && n->cfg.filter && n->cfg.adapt_noise) {
+  if (bn_zupt_step(&n->zupt, &u) == 1 && n->cfg.filter && n->cfg.adapt_noise) {
     bn_real ka = n->zupt.noise_f_mps2 / n->zupt.cfg.sf_mps2;
     bn_real kg = n->zupt.noise_w_rps / n->zupt.cfg.sw_rps;
     /* vibration is sustained: a single noisy block is more likely the start
@@ -127,16 +142,8 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw)
     bn_ekf_set_noise(&n->ekf, ka * ka, kg * kg, n->vibrating ? n->cfg.vib_bg_rw_rps_rts : BN_R(0.0));
   }
   if (n->vibrating) n->flags |= BN_NAV_VIBRATING;
-  /* the optional low-pass sits behind the detector: it would hide the
-   * vibration that must veto a ZUPT */
-  if (n->lpf) {
-    st = bn_lpf_imu_step(n->lpf, &s, &s);
-    if (st != BN_OK) return st;
-  }
-  /* 3. interval sums with the state before the step; 4. mechanization */
-  if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &n->mech.x, E, &s);
-  st = bn_mech_step(&n->mech, &s);
-  if (st != BN_OK) return st;
+  /* 3. interval sums with the state before the step */
+  if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &x_before, E, &s);
   n->n_samples++;
   bn_v3_scale(s.dtheta_b, BN_R(1.0) / s.dt_s, n->w_b_rps);
   if (n->zupt.stationary) {
