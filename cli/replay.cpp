@@ -839,7 +839,8 @@ int cmd_replay(int argc, char **argv)
   row_spool spool;
   rts_smoother smoother;
   station_tracker stations;
-  std::vector<double> epoch_t;  // time of each filter epoch (smoother)
+  std::vector<double> epoch_t;  // time of each filter epoch (smoother; only with post)
+  std::int64_t epoch_k = 0;     // filter epochs ended so far: the epoch index of a row
   if (post) {
     std::string perr;
     if (!spool.open(perr) || (o.smooth && !smoother.open(nav.ekf.n, perr))) {
@@ -848,7 +849,9 @@ int cmd_replay(int argc, char **argv)
     }
     if (o.smooth) smoother.attach(&nav.ekf);
   }
-  epoch_t.push_back(t_first);
+  // only the post-processing needs every epoch's time: without it nothing may
+  // grow with the log (the soak test holds memory flat over 10 h at 400 Hz)
+  if (post) epoch_t.push_back(t_first);
   station_builder builder(tool, o.tie, lat0, o.h_m);
   builder.min_epochs = static_cast<std::size_t>(std::ceil(o.min_station_s * o.rate_hz / ncfg.predict_n));
   std::size_t next_station = 0;
@@ -981,13 +984,14 @@ int cmd_replay(int argc, char **argv)
       dt_acc = 0.0;
     }
     if (ncfg.filter && nav.since_predict == 0) {  // a filter epoch ended here
-      epoch_t.push_back(rec.t_s);
+      ++epoch_k;
+      if (post) epoch_t.push_back(rec.t_s);
       if (o.backward)
         stations.epoch(rec.t_s, (nav.flags & BN_NAV_ZUPT_DONE) != 0, capture(rec.t_s, nav, 0).zupt_innov);
     }
     ++k;
     if (k % every == 0) {
-      if (!emit(capture(rec.t_s, nav, static_cast<std::int64_t>(epoch_t.size()) - 1))) {
+      if (!emit(capture(rec.t_s, nav, epoch_k))) {
         std::fprintf(stderr, "borenav replay: write error on the temporary row file\n");
         return fail(EXIT_IO);
       }
