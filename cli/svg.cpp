@@ -146,6 +146,9 @@ struct scale {
   double d0 = 0, d1 = 1;  // data range
   double p0 = 0, p1 = 1;  // pixel of d0, pixel of d1
   bool log = false;
+  // log axes are built from positive data only, and the zero line is drawn on
+  // linear axes only (cppcheck does not follow that guard)
+  // cppcheck-suppress invalidFunctionArg
   double t(double v) const { return log ? std::log10(v) : v; }
   double operator()(double v) const { return p0 + (t(v) - t(d0)) / (t(d1) - t(d0)) * (p1 - p0); }
   double px_per_unit() const { return std::fabs(p1 - p0) / (t(d1) - t(d0)); }

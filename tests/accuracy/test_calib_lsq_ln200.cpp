@@ -26,7 +26,7 @@ int main()
   bn::imu_spec s;
   bn::imu_spec_builtin("ln200", s);
   const double dt = 1.0 / 400.0, T = 1200.0;
-  const long n = static_cast<long>(T / dt + 0.5);
+  const long n = static_cast<long>(T / dt + 0.5);  // NOLINT(bugprone-incorrect-roundings): T / dt > 0
   const double lat = 51.0794278 * imu_test::kPi / 180.0, h = 1106.6;
   const double g = imu_test::gravity(lat, h);
   bn::imu_model m(s, 777);

@@ -227,6 +227,7 @@ static void fw_truth(const fw_out *h)
   int i;
   const fw_epoch *e;
   if (h->ne != FW_LOG_N / 100) {
+    /* NOLINTNEXTLINE(bugprone-integer-division): an epoch every 100 samples, a count */
     fw_check("host output epochs parsed (missing ones)", (double)(FW_LOG_N / 100 - h->ne), 0.0);
     return;
   }

@@ -38,7 +38,7 @@ int main(int argc, char **argv)
   bn::imu_conditions still;
   std::fprintf(f, "# static log: spec %s, seed %llu, %g Hz, increments (rad, m/s)\n", argv[1],
                seed, rate);
-  const long n = static_cast<long>(secs * rate + 0.5);
+  const long n = static_cast<long>(secs * rate + 0.5);  // NOLINT(bugprone-incorrect-roundings): > 0
   for (long k = 0; k < n; ++k) {
     bn::imu_output o = m.apply(xth, xv, dt, (k + 1) * dt, still);
     std::fprintf(f, "%.9e %.9e %.9e %.9e %.9e %.9e\n", o.dtheta[0], o.dtheta[1], o.dtheta[2],

@@ -65,6 +65,7 @@ int main()
       imu_output oc = c.apply(xth, xv, dt, (k + 1) * dt, still);
       same = same && !std::memcmp(oa.dtheta, ob.dtheta, sizeof oa.dtheta) &&
              !std::memcmp(oa.dv, ob.dv, sizeof oa.dv);
+      // NOLINTNEXTLINE(bugprone-suspicious-string-compare): nonzero = the bytes differ, as meant
       differ = differ || std::memcmp(oa.dtheta, oc.dtheta, sizeof oa.dtheta);
     }
     check_true("same seed: same bytes", same);

@@ -363,6 +363,8 @@ static void test_qc(void)
       bn_m3_tmulv(CC(C), u_l, u_b);
       for (i = 0; i < 3; ++i) w2[i] = (bn_real)((double)w_b[i] + 0.2 * we * (double)u_b[i]);
     }
+    /* the flag bits are the test here, not the status */
+    /* NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores) */
     st = bn_survey_qc_check(NULL, E, (bn_real)lat, (bn_real)h, f_b, w2, &q);
     check_true("qc gyro error across w_ie: latitude bit", (q.fail & BN_SURVEY_QC_LAT) != 0u);
     /* tilt of w by atan(0.2) toward up: latitude + 11.31 deg */
