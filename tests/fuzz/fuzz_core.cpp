@@ -44,7 +44,7 @@ void read_sample(bn_fuzz::bytes &in, double rate, bn_sample &s)
   s.dv_b[2] = static_cast<bn_real>(in.value(9.81 * dt));
 }
 
-double max_abs(const bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int n)
+[[maybe_unused]] double max_abs(const bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int n)
 {
   double mx = 0;
   for (int i = 0; i < n; ++i)
@@ -54,7 +54,7 @@ double max_abs(const bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int n)
 }
 
 // BN_FUZZ_TRACE_P: the filter's matrices around each prediction
-void trace_hook(void *, const bn_ekf *f, int phase)
+[[maybe_unused]] void trace_hook(void *, const bn_ekf *f, int phase)
 {
   if (phase == BN_EKF_HOOK_BEFORE_PREDICT)
     std::fprintf(stderr, "  predict: T %g f_l_dt %g %g %g C_dt00 %g max|P| %g\n",
