@@ -8,8 +8,9 @@
 // (bn_mech: any error status; bn_nav: BN_E_ARG / BN_E_NANINF, the
 // mechanization and the filter), so the next good sample continues as if the
 // bad one had not come; whatever the status, the state stays finite
-// (position, velocity, attitude, and for bn_nav the 1-sigmas are finite and
-// >= 0).  Not checked: that absurd but finite samples (dv = 1e300) are
+// (position, velocity, attitude; for bn_nav the 1-sigmas are finite and
+// >= 0 while every sample taken was physically possible, see plausible()).
+// Not checked: that absurd but finite samples (dv = 1e300) are
 // refused.  bn_mech_step integrates them (the state becomes absurd, then every
 // later step fails with BN_E_STATE, the state kept): refusing absurd
 // magnitudes is the input guard's job (issue 11, the sensor stream).
@@ -65,6 +66,22 @@ void read_sample(bn_fuzz::bytes &in, double rate, bn_sample &s)
                  max_abs(f->W, f->n), max_abs(f->P, f->n));
 }
 
+// A sample a real IMU could give: dt in [1e-6, 10] s, |f| <= 1e4 m/s^2
+// (1000 g), |w| <= 1e3 rad/s.  The filter's 1-sigmas are held finite only
+// while every sample taken was such: bn_nav_step takes absurd but finite
+// samples (dv = 1e300), and the covariance then overflows (refusing them is
+// the sensor-stream guard's job, issue 11).
+[[maybe_unused]] bool plausible(const bn_sample &s)
+{
+  const double dt = double(s.dt_s);
+  if (!(dt >= 1e-6 && dt <= 10.0)) return false;
+  for (int i = 0; i < 3; ++i)
+    if (!(std::fabs(double(s.dv_b[i])) <= 1e4 * dt) ||
+        !(std::fabs(double(s.dtheta_b[i])) <= 1e3 * dt))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -113,12 +130,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   BN_FUZZ_CHECK(bn_nav_init(&n, &cfg, &x0) == BN_OK);
   if (trace && std::getenv("BN_FUZZ_TRACE_P")) n.ekf.hook = trace_hook;
   bn_nav_solution sol;
+  // every sample taken so far was physically possible (see plausible())
+  bool plausible_only = true;
   auto check = [&] {
     bn_nav_get_solution(&n, &sol);
     BN_FUZZ_CHECK(std::isfinite(sol.lat_rad) && std::isfinite(sol.lon_rad) &&
                   std::isfinite(sol.h_m));
     for (int i = 0; i < 3; ++i) {
       BN_FUZZ_CHECK(std::isfinite(sol.v_l[i]));
+      if (!plausible_only) continue;
       BN_FUZZ_CHECK(sol.sigma_pos_m[i] >= 0 && std::isfinite(sol.sigma_pos_m[i]));
       BN_FUZZ_CHECK(sol.sigma_vel_mps[i] >= 0 && std::isfinite(sol.sigma_vel_mps[i]));
       BN_FUZZ_CHECK(sol.sigma_att_rad[i] >= 0 && std::isfinite(sol.sigma_att_rad[i]));
@@ -135,6 +155,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       before_mech = n.mech;
       before_ekf = n.ekf;
       const bn_status st = bn_nav_step(&n, &s);
+      if (st != BN_E_ARG && st != BN_E_NANINF && !plausible(s)) plausible_only = false;
       if (trace)
         std::fprintf(stderr, "%d: dt %g dth %g %g %g dv %g %g %g -> %d; lat %g h %g v %g %g %g\n",
                      k, double(s.dt_s), double(s.dtheta_b[0]), double(s.dtheta_b[1]),
