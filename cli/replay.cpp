@@ -15,10 +15,12 @@
 #include "borenav/bn_nav.h"
 #include "aiding.h"
 #include "imu_spec.h"
+#include "stream_guard.h"
 #include "commands.h"
 #include "frontend.h"
 #include "ln200_log.h"
 #include "local_frame.h"
+#include "option_check.h"
 #include "postprocess.h"
 #include "follow_input.h"
 #include "progress.h"
@@ -49,10 +51,18 @@ const char *const kHelp =
     "Options:\n"
     "  --time-column       each line starts with t_s (s), the END of its interval;\n"
     "                      times must increase; a gap > 1.5/rate is warned about\n"
-    "                      and bridged (its line's rates are taken as the average\n"
-    "                      over the whole gap)\n"
+    "                      and bridged: the lost motion is estimated from the\n"
+    "                      rates at its two ends and the filter's covariance is\n"
+    "                      inflated (docs/reliability.md); a gap longer than 1000\n"
+    "                      intervals, or an interval under half of one, is refused\n"
     "  --increments        the six numbers are increments (rad, m/s per sample),\n"
     "                      not interval-averaged rates (rad/s, m/s^2)\n"
+    "  --on-bad-line error|skip  a bad log line (docs/formats.md) stops the run\n"
+    "                      (error, the default) or is skipped, warned about (the\n"
+    "                      first 10) and counted by its class; a skipped line's\n"
+    "                      interval joins the next sample's (a gap).  At the end\n"
+    "                      a summary on stderr accounts for every line of the log\n"
+    "                      (with --quiet only when a line was skipped or rejected)\n"
     "  --hold-height       hold the height at --height and the up velocity at 0\n"
     "                      (the thesis's pipe-length aiding; keeps the unstable\n"
     "                      vertical channel bounded)\n"
@@ -60,6 +70,10 @@ const char *const kHelp =
     "                      the exact rotation-vector update\n"
     "  --no-coning         no two-sample coning correction\n"
     "  --no-sculling       no two-sample sculling correction\n"
+    "  --no-spike-filter   spikes (docs/reliability.md) are flagged and counted,\n"
+    "                      not removed\n"
+    "  --no-gap-fill       gaps are flagged and counted, the lost motion not\n"
+    "                      estimated, the covariance not inflated\n"
     "Front end (docs/frontend.md):\n"
     "  --calibration FILE  compensate every sample with the calibration FILE\n"
     "                      written by borenav calibrate (docs/formats.md)\n"
@@ -106,7 +120,8 @@ const char *const kHelp =
     "  --borehole SIGMA    the borehole constraint: no velocity across the tool\n"
     "                      axis, 1-sigma SIGMA (m/s) for vibration and hole\n"
     "                      clearance, at every prediction\n"
-    "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes)\n"
+    "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes),\n"
+    "                      at most 1 m long\n"
     "  --stations auto|FILE  survey stations: one per stationary period (auto),\n"
     "                      or where MD first reaches each md_m of FILE\n"
     "  --survey-out FILE   the station listing CSV (formats.md)\n"
@@ -150,7 +165,10 @@ const char *const kHelp =
     "sigma_ve_mps,sigma_vn_mps,sigma_vu_mps,sigma_tilt_e_deg,sigma_tilt_n_deg,\n"
     "sigma_azimuth_deg (1-sigma from the filter covariance), stationary (0/1),\n"
     "zupt_ratio,zaru_ratio,height_ratio (the largest normalised test ratio of\n"
-    "the last update of each kind; > 1 was rejected by its gate).\n"
+    "the last update of each kind; > 1 was rejected by its gate), flags (the\n"
+    "bn_nav_solution flag bits, docs/formats.md: 64 gap, 128 spike, 256\n"
+    "saturated, 512 stuck, ...).  At the end a line on stderr counts the\n"
+    "sensor-stream faults.\n"
     "Exit: 0 ok, 1 bad log line, 2 bad usage or option value, 3 I/O error,\n"
     "4 navigation failure (docs/cli.md).\n";
 
@@ -162,6 +180,8 @@ struct options {
   bool have_rate = false, have_lat = false, have_lon = false, have_h = false, have_att = false;
   bool hold_height = false, first_order = false, no_coning = false, no_sculling = false;
   bool time_column = false, increments = false;
+  bool skip_bad = false;  // --on-bad-line skip
+  bool no_spike_filter = false, no_gap_fill = false;
   std::string out;  // empty or "-": stdout
   frontend_options fe;  // calibration, low-pass, alignment, FLP (frontend.h)
   bool have_flp_mu = false;
@@ -191,26 +211,6 @@ int usage_error(const std::string &msg)
   std::fprintf(stderr, "borenav replay: %s\n%s(borenav replay --help for the options)\n",
                msg.c_str(), kUsage);
   return EXIT_USAGE;
-}
-
-// One numeric option value, exactly parsed and range-checked.  The range is
-// [lo, hi] with open ends where lo_open / hi_open.
-bool number_in(const std::string &opt, const std::string &text, double lo, bool lo_open,
-               double hi, bool hi_open, const char *unit, double &v, std::string &err)
-{
-  if (!parse_double(text.data(), text.data() + text.size(), v)) {
-    err = opt + ": '" + text + "' is not a finite number";
-    return false;
-  }
-  bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  if (!ok) {
-    char range[128];
-    std::snprintf(range, sizeof range, "%s%g, %g%s %s", lo_open ? "(" : "[", lo, hi,
-                  hi_open ? ")" : "]", unit);
-    err = opt + ": " + text + " is out of the valid range " + range;
-    return false;
-  }
-  return true;
 }
 
 // A comma-separated list of exactly n finite numbers.
@@ -339,6 +339,13 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(v) && number_in(a, v, 0, true, 10, false, "m/s", o.borehole_sigma, err);
     } else if (a == "--lever-arm") {
       ok = value(v) && number_list(a, v, 3, o.lever, err);
+      // the offset from the spin axis inside a tool is centimetres; the
+      // scenario's limit (1 m) applies
+      const double r = std::sqrt(o.lever[0] * o.lever[0] + o.lever[1] * o.lever[1] + o.lever[2] * o.lever[2]);
+      if (ok && r > 1.0) {
+        err = "--lever-arm: |" + v + "| = " + std::to_string(r) + " m is out of the valid range [0, 1] m";
+        ok = false;
+      }
     } else if (a == "--stations") {
       ok = value(o.stations) && !o.stations.empty();
     } else if (a == "--survey-out") {
@@ -410,10 +417,21 @@ int parse_options(int argc, char **argv, options &o)
       ok = flag(o.no_coning);
     } else if (a == "--no-sculling") {
       ok = flag(o.no_sculling);
+    } else if (a == "--no-spike-filter") {
+      ok = flag(o.no_spike_filter);
+    } else if (a == "--no-gap-fill") {
+      ok = flag(o.no_gap_fill);
     } else if (a == "--time-column") {
       ok = flag(o.time_column);
     } else if (a == "--increments") {
       ok = flag(o.increments);
+    } else if (a == "--on-bad-line") {
+      ok = value(v);
+      if (ok && v != "error" && v != "skip") {
+        err = "--on-bad-line: '" + v + "' is not error or skip";
+        ok = false;
+      }
+      o.skip_bad = ok && v == "skip";
     } else if (a == "--quiet") {
       ok = flag(o.quiet);
     } else if (a == "--follow") {
@@ -480,6 +498,13 @@ int parse_options(int argc, char **argv, options &o)
   return -1;
 }
 
+// The exit code of a file that could not be read: 3 when it cannot be
+// opened (I/O), else 1 (bad data), as docs/cli.md's table.
+int data_or_io(const std::string &err)
+{
+  return err.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+}
+
 const char *status_name(bn_status s)
 {
   switch (s) {
@@ -514,10 +539,10 @@ std::vector<column> filter_columns()
           {"sigma_ve_mps", 6},     {"sigma_vn_mps", 6},     {"sigma_vu_mps", 6},
           {"sigma_tilt_e_deg", 7}, {"sigma_tilt_n_deg", 7}, {"sigma_azimuth_deg", 7},
           {"stationary", 0},       {"zupt_ratio", 4},       {"zaru_ratio", 4},
-          {"height_ratio", 4}};
+          {"height_ratio", 4},     {"flags", 0}};
 }
 
-constexpr int kBaseCols = 13, kFilterCols = 13, kMaxCols = kBaseCols + kFilterCols;
+constexpr int kBaseCols = 13, kFilterCols = 14, kMaxCols = kBaseCols + kFilterCols;
 
 double max_ratio(const bn_ekf_innov *inf, int n)
 {
@@ -545,6 +570,7 @@ nav_row capture(double t_s, const bn_nav &nav, std::int64_t epoch)
   }
   for (int i = 0; i < 4; ++i) r.q[i] = static_cast<double>(sol.q_b2l[i]);
   r.stationary = (sol.flags & BN_NAV_STATIONARY) ? 1.0 : 0.0;
+  r.flags = static_cast<double>(sol.flags);
   r.ratio[0] = max_ratio(nav.last_zupt, 3);
   r.ratio[1] = max_ratio(nav.last_zaru, 3);
   r.ratio[2] = max_ratio(&nav.last_height, 1);
@@ -581,6 +607,7 @@ struct row_maker {
     f[10] = rw.ratio[0];
     f[11] = rw.ratio[1];
     f[12] = rw.ratio[2];
+    f[13] = rw.flags;
   }
 };
 
@@ -613,17 +640,17 @@ int cmd_replay(int argc, char **argv)
 
   bn_nav_cfg ncfg = bn_nav_cfg_default(static_cast<bn_real>(o.rate_hz));
   ncfg.mech = cfg;
+  imu_spec spec;  // --imu: the filter's noise model and the log's limits
   {
     // The filter's noise model from the IMU specification (the simulator's
     // file format, docs/formats.md): white noise as given; each bias is one
     // first-order Gauss-Markov state whose sigma covers the turn-on bias and
     // the in-run instability together (root sum of squares) with the
     // instability's correlation time (1 h when the spec has none).
-    imu_spec spec;
     std::string ierr;
     if (!imu_spec_load(o.imu, spec, ierr)) {
       std::fprintf(stderr, "%s\n", ierr.c_str());
-      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+      return data_or_io(ierr);
     }
     imu_noise_si ns = imu_spec_noise_si(spec);
     bn_ekf_cfg &e = ncfg.ekf;
@@ -653,6 +680,10 @@ int cmd_replay(int argc, char **argv)
     };
     ncfg.zupt.sf_mps2 = static_cast<bn_real>(std::fmax(per_sample(ns.vrw_mps_rts[0], spec.accel), 1e-9));
     ncfg.zupt.sw_rps = static_cast<bn_real>(std::fmax(per_sample(ns.arw_rad_rts[0], spec.gyro), 1e-12));
+    ncfg.guard = guard_cfg_from_spec(spec, o.rate_hz, o.increments,
+                                     per_sample(ns.arw_rad_rts[0], spec.gyro),
+                                     per_sample(ns.vrw_mps_rts[0], spec.accel), !o.no_spike_filter,
+                                     !o.no_gap_fill);
   }
   ncfg.filter = o.filter() ? 1 : 0;
   ncfg.zupt_on = (o.zupt != "off") ? 1 : 0;
@@ -670,37 +701,40 @@ int cmd_replay(int argc, char **argv)
   std::string aid_err;
   if (use_schedule && !schedule.load(o.zupt, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
   if (!o.height_aid.empty() && !height.load(o.height_aid, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
 
   depth_log depth;
   if (!o.depth.empty() && !depth.load(o.depth, aid_err)) {
     std::fprintf(stderr, "%s\n", aid_err.c_str());
-    return EXIT_DATA;
+    return data_or_io(aid_err);
   }
   std::vector<double> station_md;  // --stations FILE
   if (!o.stations.empty() && o.stations != "auto") {
     table t;
     if (!read_table(o.stations, t, aid_err)) {
       std::fprintf(stderr, "%s\n", aid_err.c_str());
-      return EXIT_DATA;
+      return data_or_io(aid_err);
     }
     int c = t.col("md_m");
     if (c < 0) {
-      std::fprintf(stderr, "%s:1: needs the column md_m\n", o.stations.c_str());
+      std::fprintf(stderr, "%s:%ld: needs the column md_m\n", o.stations.c_str(), t.header_line);
       return EXIT_DATA;
     }
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      if (!station_md.empty() && !(t.rows[i][static_cast<std::size_t>(c)] > station_md.back())) {
-        std::fprintf(stderr, "%s:%ld: station depths must increase\n", o.stations.c_str(), t.line_no[i]);
-        return EXIT_DATA;
-      }
-      station_md.push_back(t.rows[i][static_cast<std::size_t>(c)]);
+    // the depth log's limits (aiding.h); station depths must increase
+    if (t.rows.empty()) {
+      std::fprintf(stderr, "%s:%ld: no station depths (no data rows)\n", o.stations.c_str(), t.header_line);
+      return EXIT_DATA;
     }
+    if (!column_in_range(t, c, kMinMd_m, kMaxMd_m, "m", aid_err) || !column_increases(t, c, aid_err)) {
+      std::fprintf(stderr, "%s\n", aid_err.c_str());
+      return EXIT_DATA;
+    }
+    for (std::size_t i = 0; i < t.rows.size(); ++i) station_md.push_back(t.rows[i][static_cast<std::size_t>(c)]);
   }
   bn_survey_tool tool;
   {
@@ -732,15 +766,33 @@ int cmd_replay(int argc, char **argv)
     follow_input::install_stop_signals();
     lo.read_some = [&follow](char *b, std::size_t n) { return follow.read_some(b, n); };
   }
+  lo.on_bad_skip = o.skip_bad;
+  imu_spec_log_limits(spec, o.imu, lo);
   ln200_reader reader(in, o.log, lo);
 
   // Read the first sample before creating the output: a log that is bad
   // from its first line leaves no output behind.
   ln200_record rec;
   std::string err;
-  int got = reader.next(rec, err);
+  const long kMaxSkipWarnings = 10;
+  auto read_next = [&]() -> int {
+    int g;
+    while ((g = reader.next(rec, err)) == 2)
+      if (reader.skipped_total() <= kMaxSkipWarnings)
+        std::fprintf(stderr, "%s (line skipped)\n", err.c_str());
+    return g;
+  };
+  int got = read_next();
+  bool summarised = false;
   auto close_in = [&] {
+    if (summarised) return;
+    summarised = true;
     if (in != stdin) std::fclose(in);
+    // every line of the log accounted for; with --quiet only when a line
+    // was skipped or rejected
+    if (!o.quiet || reader.skipped_total() > 0 || reader.rejected_line() > 0)
+      std::fprintf(stderr, "borenav replay: input %s%s\n", reader.summary().c_str(),
+                   reader.skipped_total() > kMaxSkipWarnings ? " (the first 10 skipped lines shown)" : "");
   };
   if (got < 0) {
     std::fprintf(stderr, "%s\n", err.c_str());
@@ -792,7 +844,7 @@ int cmd_replay(int argc, char **argv)
       }
       fe.add_alignment_sample(rec.s);
       t_first = rec.t_s;
-      got = reader.next(rec, err);
+      got = read_next();
       if (fe.alignment_window_full()) break;
     }
     if (got < 0) {
@@ -939,7 +991,8 @@ int cmd_replay(int argc, char **argv)
   while (got > 0) {
     prog.tick(reader.samples());
     if (rec.gap && reader.gaps() <= kMaxGapWarnings)
-      std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged\n",
+      std::fprintf(stderr, "%s:%ld: warning: time gap of %.6g s (%.3g nominal intervals), bridged "
+                   "(docs/reliability.md)\n",
                    reader.name().c_str(), rec.line_no, rec.dt_s, rec.dt_s * o.rate_hz);
     if (use_schedule) {
       double t_mid = rec.t_s - 0.5 * rec.dt_s;
@@ -966,9 +1019,15 @@ int cmd_replay(int argc, char **argv)
       dt_acc += static_cast<double>(cs.dt_s);
     }
     if (!front_step(rec)) return fail(EXIT_DATA);
+    const std::uint32_t guarded = nav.guard.n_samples;
     st = bn_nav_step(&nav, &rec.s);
     if (nav.flags & BN_NAV_VIBRATING) ++n_vib;
     if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
+    if (st < 0 && nav.guard.n_samples == guarded) {  // the guard refused the sample
+      std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), rec.line_no,
+                   guard_refusal(st, rec.dt_s, nav.guard.cfg).c_str());
+      return fail(EXIT_DATA);
+    }
     if (st < 0) {
       std::fprintf(stderr, "%s:%ld: navigation failed at t_s = %.6f (bn_nav_step: %s)\n",
                    reader.name().c_str(), rec.line_no, rec.t_s, status_name(st));
@@ -1055,7 +1114,7 @@ int cmd_replay(int argc, char **argv)
       }
       ++n_rows;
     }
-    got = reader.next(rec, err);
+    got = read_next();
   }
   if (got < 0) {
     std::fprintf(stderr, "%s\n", err.c_str());
@@ -1135,6 +1194,7 @@ int cmd_replay(int argc, char **argv)
   if (reader.gaps() > kMaxGapWarnings)
     std::fprintf(stderr, "%s: warning: %ld time gaps in all (first %d shown)\n",
                  reader.name().c_str(), reader.gaps(), kMaxGapWarnings);
+  print_stream_faults(stderr, reader.name(), nav.guard);
   if (n_fast > 1)
     std::fprintf(stderr, "%s: warning: %ld samples in all turned faster than the low-pass cut-off\n",
                  reader.name().c_str(), n_fast);
