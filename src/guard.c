@@ -72,8 +72,11 @@ static bn_real bn_guard_median(const bn_real *x, int n)
 {
   bn_real a[BN_GUARD_WIN];
   int i, j;
-  for (i = 0; i < n; ++i) {
-    bn_real v = x[i];
+  /* the callers pass the full window (8 or 9); out of range is no median */
+  if (n <= 0 || n > BN_GUARD_WIN) return BN_R(0.0);
+  for (i = 0; i < n; ++i) a[i] = x[i];
+  for (i = 1; i < n; ++i) {
+    bn_real v = a[i];
     for (j = i; j > 0 && a[j - 1] > v; --j) a[j] = a[j - 1];
     a[j] = v;
   }
