@@ -2,18 +2,26 @@
 // against a truth CSV with the same rows (matched by t_s), and bounds on
 // them.  Prints the errors; exit 1 when a bound is broken.
 //   traj_error TRAJ TRUTH MAX_H_M END_H_M [MIN_END_H_M]
+//   traj_error TRAJ TRUTH [NAME<=V|NAME>=V ...]
 // MIN_END_H_M: the end error must be at least this (a scenario-is-hard check).
+// Named bounds (the sensor-stream tests): NAME is max_h, end_h (horizontal,
+// m), max_up, end_up (m) or max_az (deg); in that form at least half of the
+// rows must match the truth's times, and the sigma check is reported, not
+// asserted.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include "table_io.h"
 
 int main(int argc, char **argv)
 {
-  if (argc < 5) {
-    std::fprintf(stderr, "usage: traj_error TRAJ TRUTH MAX_H_M END_H_M [MIN_END_H_M]\n");
+  const bool named = argc == 3 || (argc > 3 && std::string(argv[3]).find_first_of("<>") != std::string::npos);
+  if (argc < (named ? 3 : 5)) {
+    std::fprintf(stderr, "usage: traj_error TRAJ TRUTH MAX_H_M END_H_M [MIN_END_H_M]\n"
+                         "       traj_error TRAJ TRUTH [NAME<=V|NAME>=V ...]\n");
     return 2;
   }
   bn::table a, t;
@@ -29,13 +37,14 @@ int main(int argc, char **argv)
     std::fprintf(stderr, "traj_error: missing columns or rows\n");
     return 2;
   }
-  double mh = 0, mn = 0, me = 0, mu = 0, maz = 0, eh = 0, en = 0, ee = 0;
-  std::size_t j = 0;
+  double mh = 0, mn = 0, me = 0, mu = 0, maz = 0, eh = 0, en = 0, ee = 0, eu = 0;
+  std::size_t j = 0, matched = 0;
   for (const auto &r : a.rows) {
     double ts = r[static_cast<std::size_t>(at)];
     while (j + 1 < t.rows.size() && t.rows[j][static_cast<std::size_t>(tt)] < ts - 1e-6) ++j;
     const auto &w = t.rows[j];
     if (std::fabs(w[static_cast<std::size_t>(tt)] - ts) > 1e-6) continue;
+    ++matched;
     double dn = r[static_cast<std::size_t>(an)] - w[static_cast<std::size_t>(tn)];
     double de = r[static_cast<std::size_t>(ae)] - w[static_cast<std::size_t>(te)];
     double du = r[static_cast<std::size_t>(au)] - w[static_cast<std::size_t>(tu)];
@@ -48,9 +57,8 @@ int main(int argc, char **argv)
     eh = std::hypot(dn, de);
     en = dn;
     ee = de;
+    eu = std::fabs(du);
   }
-  const double max_h = std::atof(argv[3]), end_h = std::atof(argv[4]);
-  const double min_end = argc > 5 ? std::atof(argv[5]) : 0.0;
   // every 1-sigma column (when the filter ran) finite and positive: the
   // covariance neither collapsed nor blew up
   long bad_sigma = 0, n_sigma = 0;
@@ -64,6 +72,34 @@ int main(int argc, char **argv)
   if (n_sigma) std::printf("sigma cells: %ld, not finite or not positive: %ld\n", n_sigma, bad_sigma);
   std::printf("max |north| %.2f m, |east| %.2f m, horizontal %.2f m, |up| %.3f m, |azimuth| %.3f deg; "
               "end north %.2f m, east %.2f m, horizontal %.2f m\n", mn, me, mh, mu, maz, en, ee, eh);
+  if (named) {
+    std::printf("rows matched %zu of %zu: max_h %.3f m, end_h %.3f m, max_up %.3f m, end_up %.3f m, "
+                "max_az %.4f deg\n", matched, a.rows.size(), mh, eh, mu, eu, maz);
+    if (matched * 2 < a.rows.size()) {
+      std::fprintf(stderr, "traj_error: fewer than half of the rows matched the truth's times\n");
+      return 2;
+    }
+    const std::map<std::string, double> e = {
+        {"max_h", mh}, {"end_h", eh}, {"max_up", mu}, {"end_up", eu}, {"max_az", maz}};
+    // the sigma count is printed above; these bounds are on the errors only
+    // (the tests also bound runs with a guard action off)
+    int bad = 0;
+    for (int i = 3; i < argc; ++i) {
+      const std::string b = argv[i];
+      const std::size_t p = b.find_first_of("<>");
+      if (p == std::string::npos || p + 2 > b.size() || b[p + 1] != '=' || !e.count(b.substr(0, p))) {
+        std::fprintf(stderr, "traj_error: bad bound '%s'\n", b.c_str());
+        return 2;
+      }
+      const double v = std::strtod(b.c_str() + p + 2, nullptr), got = e.at(b.substr(0, p));
+      const bool ok = b[p] == '<' ? got <= v : got >= v;
+      std::printf("%s %s (got %.4g)\n", ok ? "ok  " : "FAIL", b.c_str(), got);
+      bad += !ok;
+    }
+    return bad ? 1 : 0;
+  }
+  const double max_h = std::atof(argv[3]), end_h = std::atof(argv[4]);
+  const double min_end = argc > 5 ? std::atof(argv[5]) : 0.0;
   bool ok = mh <= max_h && eh <= end_h && eh >= min_end && bad_sigma == 0;
   std::printf("bounds: max horizontal <= %g m, end horizontal in [%g, %g] m: %s\n", max_h, min_end,
               end_h, ok ? "ok" : "FAIL");

@@ -6,20 +6,17 @@
 #  - the guard's count of that fault = the simulator's count of what it
 #    injected, within TOL, and every other fault class within FA of the
 #    truth (no false alarms of another kind);
-#  - bounds on the trajectory error (stream_error), and with the guard's
+#  - bounds on the trajectory error (traj_error's named bounds), and with the guard's
 #    action switched off, the error beyond a bound (the action's effect).
 # Bounds from the measured double/float values (docs/reliability.md) with
 # margin; each is at least 3x from the value the other run gives, so a
 # guard that does nothing fails.
-add_executable(stream_error ${CMAKE_CURRENT_LIST_DIR}/stream_error.cpp)
-target_link_libraries(stream_error PRIVATE bn_host)
-target_compile_options(stream_error PRIVATE ${BN_CXX_WARNINGS})
 set(bn_stream_dir ${CMAKE_CURRENT_BINARY_DIR}/stream)
 file(MAKE_DIRECTORY ${bn_stream_dir})
 function(bn_stream_test name imu rpimu kind tol fa bounds offarg offbounds)
   set(extra ${ARGN})
   add_test(NAME accuracy.stream_${name}
-           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DERR=$<TARGET_FILE:stream_error>
+           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DERR=$<TARGET_FILE:traj_error>
                    -DSCN=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/stream.scn -DDIR=${bn_stream_dir}
                    -DNAME=${name} -DIMU=${imu} -DRPIMU=${rpimu} -DSEED=5 -DKIND=${kind}
                    -DTOL=${tol} -DFA=${fa} "-DBOUNDS=${bounds}" "-DOFFARG=${offarg}"

@@ -4,7 +4,7 @@
 # replay again with the guard's action off (OFFARG) and require the error to
 # be larger (the action's measured effect, docs/reliability.md).
 #   BN ERR SCN DIR NAME IMU RPIMU SEED KIND(drop|spike|sat|stuck) TOL FA
-#   BOUNDS (stream_error bounds, e.g. max_h<=0.2|end_h<=0.1) [OFFARG OFFBOUNDS]
+#   BOUNDS (traj_error named bounds, e.g. max_h<=0.2|end_h<=0.1) [OFFARG OFFBOUNDS]
 #   [SIMARGS, RPARGS: more simulate / replay options, '|'-separated] [CLEAN=1: nothing of KIND
 #   injected, the test is of false alarms]
 string(REPLACE "|" ";" bounds "${BOUNDS}")
