@@ -1082,7 +1082,7 @@ int cmd_replay(int argc, char **argv)
     if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
     if (st < 0 && nav.guard.n_samples == guarded) {  // the guard refused the sample
       std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), rec.line_no,
-                   guard_refusal(st, rec.dt_s, nav.guard.cfg).c_str());
+                   guard_refusal(st, rec.dt_s, rec.s, nav.guard.cfg).c_str());
       return fail(EXIT_DATA);
     }
     if (st < 0) {

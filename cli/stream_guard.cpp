@@ -30,11 +30,29 @@ bn_guard_cfg guard_cfg_from_spec(const imu_spec &spec, double rate_hz, bool incr
   return c;
 }
 
-std::string guard_refusal(int st, double dt_s, const bn_guard_cfg &c)
+std::string guard_refusal(int st, double dt_s, const bn_sample &s, const bn_guard_cfg &c)
 {
-  char b[256];
+  char b[320];
   const double nom = static_cast<double>(c.dt_nom_s);
   if (st == BN_E_NANINF) return "a NaN or infinite value (sample refused)";
+  // a channel beyond its limit (bn_guard_limit): the guard checks the mean
+  // rate over the increment's own interval, as here
+  const bool gap = dt_s > static_cast<double>(c.gap_ratio) * nom;
+  const double own = (gap && c.inc_nominal) ? nom : dt_s;
+  for (int i = 0; st == BN_E_RANGE && i < 6; ++i) {
+    const double inc = static_cast<double>(i < 3 ? s.dtheta_b[i] : s.dv_b[i - 3]);
+    const double lim = static_cast<double>(bn_guard_limit(&c, i));
+    if (!(std::fabs(inc / own) <= lim)) {
+      static const char *const names[6] = {"gyro x", "gyro y", "gyro z",
+                                           "accelerometer x", "accelerometer y", "accelerometer z"};
+      std::snprintf(b, sizeof b,
+                    "%s reads %.6g %s over its interval, beyond the %.6g %s no sensor of this "
+                    "range outputs (%s; sample refused)",
+                    names[i], inc / own, i < 3 ? "rad/s" : "m/s^2", lim, i < 3 ? "rad/s" : "m/s^2",
+                    c.range[i] > 0 ? "2 x its range" : "the limit of a channel without a range");
+      return b;
+    }
+  }
   if (st == BN_E_ARG) {
     std::snprintf(b, sizeof b, "interval dt = %.9g s is not positive (sample refused)", dt_s);
   } else if (dt_s < nom) {

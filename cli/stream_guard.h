@@ -25,8 +25,9 @@ namespace bn {
 bn_guard_cfg guard_cfg_from_spec(const imu_spec &spec, double rate_hz, bool increments,
                                  double sw_rps, double sf_mps2, bool spike_filter, bool gap_fill);
 
-// Why bn_guard_step refused a sample (st < 0), for "file:line: reason".
-std::string guard_refusal(int st, double dt_s, const bn_guard_cfg &c);
+// Why bn_guard_step refused sample s (st < 0), for "file:line: reason";
+// dt_s is the interval as read (before any conversion to bn_real).
+std::string guard_refusal(int st, double dt_s, const bn_sample &s, const bn_guard_cfg &c);
 
 // The fault summary on stderr (one line, or nothing when the stream was
 // clean): gaps and lost samples, spikes (and level changes), saturated

@@ -85,6 +85,12 @@ static bn_real bn_guard_median(const bn_real *x, int n)
 
 static bn_real bn_guard_max(bn_real a, bn_real b) { return a > b ? a : b; }
 
+bn_real bn_guard_limit(const bn_guard_cfg *c, int i)
+{
+  if (c->range[i] > BN_R(0.0)) return BN_GUARD_LIMIT_RATIO * c->range[i];
+  return i < 3 ? BN_GUARD_RATE_MAX_RPS : BN_GUARD_FORCE_MAX_MPS2;
+}
+
 /* 1 when channel i's window looks like noise: at least 3 sign changes of
  * its first difference (zero differences skipped) over the BN_GUARD_WIN
  * samples, oldest first.  White noise changes sign at 2 of 3 steps; a
@@ -131,16 +137,22 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
   if (gap) {
     T = dt - c->dt_nom_s;
     own = c->inc_nominal ? c->dt_nom_s : dt; /* the interval the increments cover */
+  }
+  inv_own = BN_R(1.0) / own;
+  for (i = 0; i < BN_GUARD_NCH; ++i) {
+    /* a rate no sensor of this range can output is a corrupt word, not a
+     * measurement: refused like a NaN (and the bound keeps every sum below
+     * finite: a held-back 1e306 rad spike once overflowed the gap fill) */
+    rate[i] = raw[i] * inv_own;
+    if (!(bn_fabs(rate[i]) <= bn_guard_limit(c, i))) return BN_E_RANGE;
+    x[i] = raw[i];
+  }
+  if (gap) {
     flags |= BN_GUARD_GAP;
     g->n_gaps++;
     g->n_lost += (uint32_t)(T / c->dt_nom_s + BN_R(0.5));
     /* a window older than itself says nothing about the level now */
     if (T > (bn_real)BN_GUARD_WIN * c->dt_nom_s) g->count = 0;
-  }
-  inv_own = BN_R(1.0) / own;
-  for (i = 0; i < BN_GUARD_NCH; ++i) {
-    rate[i] = raw[i] * inv_own;
-    x[i] = raw[i];
   }
 
   /* 3. spike: decide last sample's suspects, then test this one */

@@ -97,14 +97,6 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   if (st < 0) return st;
   E = &n->cfg.mech.earth;
   n->flags = n->guard.flags;
-  if (n->cfg.filter) {
-    /* what a gap or a clipped channel leaves unknown (bn_guard.h) */
-    int i;
-    for (i = 0; i < 3; ++i) {
-      bn_ekf_inflate(&n->ekf, BN_EKF_ATT + i, n->guard.var_att_rad2);
-      bn_ekf_inflate(&n->ekf, BN_EKF_VEL + i, n->guard.var_vel_m2ps2);
-    }
-  }
 
   /* 1. sensor compensation */
   if (n->cfg.filter)
@@ -126,6 +118,16 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   x_before = n->mech.x;
   st = bn_mech_step(&n->mech, &s);
   if (st != BN_OK) return st;
+  if (n->cfg.filter) {
+    /* what a gap or a clipped channel leaves unknown (bn_guard.h); after
+     * the mechanization, which may still refuse the sample (the filter
+     * then is as it was) */
+    int i;
+    for (i = 0; i < 3; ++i) {
+      bn_ekf_inflate(&n->ekf, BN_EKF_ATT + i, n->guard.var_att_rad2);
+      bn_ekf_inflate(&n->ekf, BN_EKF_VEL + i, n->guard.var_vel_m2ps2);
+    }
+  }
   /* 2. stationary detector on the compensated, unfiltered sample; each
    *    completed block also measures the sensor noise, which sets the
    *    filter's process noise (vibration: thesis sec. 3.3) */

@@ -6,8 +6,10 @@
  * Per sample, in this order (docs/reliability.md "The sensor stream"):
  *   1. validation: a NaN/Inf in dt or any channel (BN_E_NANINF), dt <= 0
  *      (BN_E_ARG), dt absurd: shorter than dt_min_ratio nominal intervals or
- *      longer than gap_max_s (BN_E_RANGE).  The sample is refused and the
- *      guard (and the navigation behind it) is left exactly as it was.
+ *      longer than gap_max_s (BN_E_RANGE), a channel's mean rate beyond
+ *      what the sensor can output (bn_guard_limit: BN_E_RANGE).  The sample
+ *      is refused and the guard (and the navigation behind it) is left
+ *      exactly as it was.
  *   2. time gap: dt > gap_ratio nominal intervals (samples were dropped).
  *      The lost time T is dt minus the sample's own interval; its motion is
  *      unknown.  With gap_fill the lost increment is estimated as the mean
@@ -55,6 +57,15 @@ enum {
   BN_GUARD_SATURATED = 256, /**< a channel of this sample is at its range */
   BN_GUARD_STUCK = 512      /**< a channel has repeated one raw value stuck_n times or more */
 };
+
+/** A channel's mean rate beyond this many ranges is refused (a clipping
+ *  sensor outputs at most its range; twice leaves room for the LSB and the
+ *  reader's own limit, which is the same: docs/reliability.md). */
+#define BN_GUARD_LIMIT_RATIO BN_R(2.0)
+/** Limits of a channel without a range (range 0): 1e4 rad/s, 1e5 m/s^2
+ *  (10^4 g0), beyond any strapdown sensor; they keep the sums finite. */
+#define BN_GUARD_RATE_MAX_RPS BN_R(1.0e4)
+#define BN_GUARD_FORCE_MAX_MPS2 BN_R(1.0e5)
 
 /** What the spike test does. */
 enum {
@@ -138,8 +149,11 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg);
  * @param[out]    out the sample to navigate with (may alias in)
  * @return BN_OK; BN_FLAGGED when a flag is raised (g->flags); BN_E_ARG (NULL,
  *         dt <= 0), BN_E_NANINF (NaN/Inf in dt or a channel), BN_E_RANGE
- *         (dt < dt_min_ratio dt_nom or dt > gap_max_s): refused, g and out
- *         untouched.
+ *         (dt < dt_min_ratio dt_nom or dt > gap_max_s, or a channel's
+ *         mean rate over its interval beyond bn_guard_limit): refused, g
+ *         and out untouched.  Every accepted channel is bounded by its
+ *         limit, so every increment passed on (a held-back excess added
+ *         one sample late, a gap's fill) is finite.
  * @par Gap (lost time T = dt - dt_nom)
  *   with r_0 the last sample's mean rate and r_1 this one's over its own
  *   nominal interval, the increment passed on is
@@ -166,6 +180,14 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg);
  *   to the attitude (gyro) or velocity (accelerometer) variance per axis.
  */
 bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out);
+
+/**
+ * The largest mean rate channel i (0..2 gyro, rad/s; 3..5 accelerometer,
+ * m/s^2) may show before bn_guard_step refuses the sample:
+ * BN_GUARD_LIMIT_RATIO range[i], or BN_GUARD_RATE_MAX_RPS /
+ * BN_GUARD_FORCE_MAX_MPS2 when range[i] is 0.
+ */
+bn_real bn_guard_limit(const bn_guard_cfg *c, int i);
 
 /**
  * Repeats of one raw value after which a channel is called stuck: the

@@ -117,6 +117,8 @@ bn_status bn_mech_init(bn_mech *m, const bn_mech_cfg *cfg, const bn_nav_state *x
  * @return BN_OK; BN_E_ARG for dt <= 0 or NULL; BN_E_NANINF for a non-finite
  *         sample (state unchanged in both cases); BN_E_STATE if the state
  *         became non-finite (it is then restored to its value before).
+ *         Finite but absurd samples (dv = 1e300 m/s) are integrated: bound
+ *         them before (bn_nav_step's guard does: bn_guard_limit).
  */
 bn_status bn_mech_step(bn_mech *m, const bn_sample *s);
 

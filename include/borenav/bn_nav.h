@@ -110,7 +110,8 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0);
  * @return BN_OK (the guard's flags, if any, are in n->flags); BN_E_ARG
  *         (NULL, dt <= 0), BN_E_NANINF (NaN/Inf in dt or a channel),
  *         BN_E_RANGE (dt far from the nominal interval: bn_guard_cfg's
- *         dt_min_ratio, gap_max_s) for a bad sample: refused, the whole
+ *         dt_min_ratio, gap_max_s; a channel beyond bn_guard_limit, 2 x
+ *         its range) for a bad sample: refused, the whole
  *         instance unchanged, the next good sample continues as if the bad
  *         one had not been there; BN_E_STATE if the mechanization or the
  *         filter failed (state kept as before the step where possible).

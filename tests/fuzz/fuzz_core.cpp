@@ -5,15 +5,16 @@
 // the forced stationary decision also driven by the bytes).
 // Checked, per step (the contracts of bn_mech.h / bn_nav.h): no crash or
 // undefined behaviour; a rejected sample leaves the instance bit-identical
-// (bn_mech: any error status; bn_nav: BN_E_ARG / BN_E_NANINF, the
-// mechanization and the filter), so the next good sample continues as if the
-// bad one had not come; whatever the status, the state stays finite
-// (position, velocity, attitude; for bn_nav the 1-sigmas are finite and
-// >= 0 while every sample taken was physically possible, see plausible()).
-// Not checked: that absurd but finite samples (dv = 1e300) are
-// refused.  bn_mech_step integrates them (the state becomes absurd, then every
-// later step fails with BN_E_STATE, the state kept): refusing absurd
-// magnitudes is the input guard's job (issue 11, the sensor stream).
+// (bn_mech: any error status; bn_nav: BN_E_ARG / BN_E_NANINF / BN_E_RANGE,
+// the guard's refusals, the whole bn_nav), so the next good sample continues
+// as if the bad one had not come; whatever the status, the state stays
+// finite (position, velocity, attitude; for bn_nav the 1-sigmas are finite
+// and >= 0 while every sample taken was physically possible, see
+// plausible()); bn_nav takes no sample beyond the guard's limits
+// (bn_guard_limit: an absurd but finite dv = 1e300 is refused there).
+// bn_mech_step alone integrates absurd samples (the state becomes absurd,
+// then every later step fails with BN_E_STATE, the state kept): refusing
+// them is the guard's job, in front of it in bn_nav_step.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -79,6 +80,19 @@ void read_sample(bn_fuzz::bytes &in, double rate, bn_sample &s)
     if (!(std::fabs(double(s.dv_b[i])) <= 1e4 * dt) ||
         !(std::fabs(double(s.dtheta_b[i])) <= 1e3 * dt))
       return false;
+  return true;
+}
+
+// Every channel's mean rate over its own interval inside bn_guard_limit
+// (the interval: one nominal one for a gap sample in the increment form).
+[[maybe_unused]] bool within_limits(const bn_guard_cfg &c, const bn_sample &s)
+{
+  const double dt = double(s.dt_s), nom = double(c.dt_nom_s);
+  const double own = (dt > double(c.gap_ratio) * nom && c.inc_nominal) ? nom : dt;
+  for (int i = 0; i < 6; ++i) {
+    const double x = double(i < 3 ? s.dtheta_b[i] : s.dv_b[i - 3]);
+    if (!(std::fabs(x / own) <= double(bn_guard_limit(&c, i)) * (1.0 + 1e-6))) return false;
+  }
   return true;
 }
 
@@ -150,12 +164,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (op < 240) {
       bn_sample s;
       read_sample(in, rate, s);
-      static bn_mech before_mech;
-      static bn_ekf before_ekf;
-      before_mech = n.mech;
-      before_ekf = n.ekf;
+      static bn_nav before;
+      before = n;
       const bn_status st = bn_nav_step(&n, &s);
-      if (st != BN_E_ARG && st != BN_E_NANINF && !plausible(s)) plausible_only = false;
+      const bool refused = st == BN_E_ARG || st == BN_E_NANINF || st == BN_E_RANGE;
+      if (!refused && !plausible(s)) plausible_only = false;
+      // the guard's limits (bn_guard_limit) are inside plausible(): an
+      // accepted sample beyond them is a guard that let a corrupt word in
+      if (!refused) BN_FUZZ_CHECK(within_limits(n.guard.cfg, s));
       if (trace)
         std::fprintf(stderr, "%d: dt %g dth %g %g %g dv %g %g %g -> %d; lat %g h %g v %g %g %g\n",
                      k, double(s.dt_s), double(s.dtheta_b[0]), double(s.dtheta_b[1]),
@@ -174,9 +190,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!(std::fabs(double(n.ekf.P[i][j])) <= mx)) mx = std::fabs(double(n.ekf.P[i][j]));
         std::fprintf(stderr, "  T %g max|P| %g x0 %g\n", double(n.ekf.acc.T_s), mx, double(n.ekf.x[0]));
       }
-      if (st == BN_E_ARG || st == BN_E_NANINF)
-        BN_FUZZ_CHECK(std::memcmp(&before_mech, &n.mech, sizeof before_mech) == 0 &&
-                      std::memcmp(&before_ekf, &n.ekf, sizeof before_ekf) == 0);
+      if (refused) BN_FUZZ_CHECK(std::memcmp(&before, &n, sizeof before) == 0);
     } else if (op < 244) {
       const double h = in.value(1106.6);
       const bn_real sig = static_cast<bn_real>(in.value(0.1));

@@ -8,9 +8,15 @@
 # out-of-memory leaves its reproducer in SCRATCH/<target>/art/ and the script
 # exits 1 after printing the report; reproduce with
 #   BUILD_DIR/tests/fuzz/<target> REPRODUCER
+# The mutation seed is FUZZ_SEED (default 1), so a CI run is repeated by
+# running this again: the same inputs, nearly (libFuzzer still varies with
+# timing: two runs of 60000 inputs at one seed differ by a few features).
+# Exploration beyond the CI's minute per target: FUZZ_SEED=0 (libFuzzer
+# picks one) and a longer time; docs/reliability.md "Fuzzing".
 set -euo pipefail
 build=${1:?build dir}
 secs=${2:?seconds per target}
+seed=${FUZZ_SEED:-1}
 shift 2
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 targets=("$@")
@@ -26,7 +32,7 @@ run_one() {
   mkdir -p "$d/corpus" "$d/art"
   cp "$src/corpus/$t/"* "$d/corpus/"
   local rc=0
-  (cd "$d" && TMPDIR=$d "$bin/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  (cd "$d" && TMPDIR=$d "$bin/$t" -max_total_time="$secs" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
      -print_final_stats=1 -artifact_prefix="$d/art/" corpus > log.txt 2>&1) || rc=$?
   echo "$rc" > "$d/rc"
 }

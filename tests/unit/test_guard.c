@@ -72,7 +72,40 @@ static void test_validation(void)
   check_true("dt < 0.5 dt_nom: BN_E_RANGE", bn_guard_step(&g, &bad, &o) == BN_E_RANGE);
   bad.dt_s = BN_R(10.01); /* 1001 nominal intervals */
   check_true("dt > gap_max: BN_E_RANGE", bn_guard_step(&g, &bad, &o) == BN_E_RANGE);
+  /* magnitudes: beyond 2 x range (LN-200 defaults: 1000 deg/s, 40 g0),
+   * also inside a gap (whose counters must not move) */
+  for (i = 0; i < 6; ++i) {
+    const double lim = 2.0 * (i < 3 ? 1000.0 * PI / 180.0 : 40.0 * 9.80665);
+    check_near("limit = 2 x range", (double)bn_guard_limit(&c, i), lim, lim * RTOL, 0);
+    bad = s;
+    if (i < 3)
+      bad.dtheta_b[i] = (bn_real)(1.001 * lim * 0.01);
+    else
+      bad.dv_b[i - 3] = (bn_real)(-1.001 * lim * 0.01);
+    check_true("a channel beyond 2 x range: BN_E_RANGE", bn_guard_step(&g, &bad, &o) == BN_E_RANGE);
+    bad.dt_s = BN_R(0.05); /* a gap of 4 lost intervals; increments over one */
+    check_true("... also in a gap", bn_guard_step(&g, &bad, &o) == BN_E_RANGE);
+  }
+  bad = s;
+  bad.dtheta_b[1] = (bn_real)-2.897e306; /* the fuzzer's word (float: Inf) */
+  check_true("an absurd finite increment is refused", bn_guard_step(&g, &bad, &o) < 0);
   check_true("refused samples leave the guard untouched", memcmp(&g, &g0, sizeof g) == 0);
+  {
+    bn_guard h;
+    bn_guard_cfg c0 = c;
+    for (i = 0; i < 6; ++i) c0.range[i] = BN_R(0.0);
+    check_true("no range: gyro limit 1e4 rad/s", bn_guard_limit(&c0, 0) == BN_GUARD_RATE_MAX_RPS &&
+                                                     bn_guard_limit(&c0, 5) == BN_GUARD_FORCE_MAX_MPS2);
+    check_true("init without ranges", bn_guard_init(&h, &c0) == BN_OK);
+    bad = s;
+    bad.dtheta_b[0] = (bn_real)(0.99e4 * 0.01);
+    check_true("no range: 0.99e4 rad/s taken", bn_guard_step(&h, &bad, &o) >= 0);
+    bad.dtheta_b[0] = (bn_real)(1.01e4 * 0.01);
+    check_true("no range: 1.01e4 rad/s refused", bn_guard_step(&h, &bad, &o) == BN_E_RANGE);
+    bad = s;
+    bad.dv_b[2] = (bn_real)(1.01e5 * 0.01);
+    check_true("no range: 1.01e5 m/s^2 refused", bn_guard_step(&h, &bad, &o) == BN_E_RANGE);
+  }
   check_true("NULL: BN_E_ARG", bn_guard_step(NULL, &s, &o) == BN_E_ARG);
   c.gap_ratio = BN_R(0.9);
   check_true("init refuses gap_ratio <= 1", bn_guard_init(&g, &c) == BN_E_ARG);
@@ -135,6 +168,38 @@ static void test_gap(void)
   bn_guard_step(&g, &s, &o);
   check_true("gap_fill 0: flagged, passed unchanged, no variance",
              (g.flags & BN_GUARD_GAP) && o.dv_b[1] == s.dv_b[1] && g.var_vel_m2ps2 == 0);
+}
+
+/* The worst the limit allows: a suspect at 1.99 x range held back, then a
+ * level change arriving with a gap at -1.99 x range, so the held excess and
+ * the gap fill add up: what is passed on and the variances stay finite (the
+ * fuzzer once found a 1e306 rad spike that overflowed to Inf here). */
+static void test_bounded(void)
+{
+  const double dtn = 0.0025, lim = 2.0 * 1000.0 * PI / 180.0;
+  bn_guard_cfg c = cfg_plain(400.0);
+  bn_guard g;
+  bn_sample s, o;
+  double r[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 9.8};
+  int k, i, finite = 1;
+  bn_guard_init(&g, &c);
+  for (k = 0; k < 12; ++k) {
+    r[1] = 1e-4 * (k % 3);
+    s = mk(dtn, r);
+    bn_guard_step(&g, &s, &o);
+  }
+  r[1] = 0.995 * lim;
+  s = mk(dtn, r);
+  check_true("a 1.99 x range suspect is taken and held back",
+             bn_guard_step(&g, &s, &o) == BN_FLAGGED && (g.flags & BN_GUARD_SPIKE));
+  r[1] = -0.995 * lim;
+  s = mk(dtn, r);
+  s.dt_s = (bn_real)(900.0 * dtn); /* a gap of 899 lost intervals */
+  check_true("then a gap at -1.99 x range", bn_guard_step(&g, &s, &o) == BN_FLAGGED);
+  for (i = 0; i < 3; ++i) finite = finite && isfinite(o.dtheta_b[i]) && isfinite(o.dv_b[i]);
+  check_true("what is passed on is finite", finite);
+  check_true("the variances are finite",
+             isfinite(g.var_att_rad2) && isfinite(g.var_vel_m2ps2) && g.var_att_rad2 > 0);
 }
 
 /* Spikes: a still sensor with a little deterministic dither, one spike, then
@@ -312,12 +377,13 @@ static void test_nav_inject(void)
     if (k % 500 == 250) {
       bn_sample b = s;
       bn_status want = BN_E_NANINF;
-      switch ((k / 500) % 5) {
+      switch ((k / 500) % 6) {
         case 0: b.dv_b[2] = (bn_real)NAN; break;
         case 1: b.dtheta_b[0] = (bn_real)INFINITY; break;
         case 2: b.dt_s = BN_R(0.0); want = BN_E_ARG; break;
         case 3: b.dt_s = BN_R(-1.0); want = BN_E_ARG; break;
-        default: b.dt_s = BN_R(3600.0); want = BN_E_RANGE; break;
+        case 4: b.dt_s = BN_R(3600.0); want = BN_E_RANGE; break;
+        default: b.dtheta_b[1] = (bn_real)1e30; want = BN_E_RANGE; break;
       }
       ++bad_seen;
       if (bn_nav_step(&nav_b, &b) == want) ++bad_ok;
@@ -335,6 +401,7 @@ int main(void)
   test_validation();
   test_gap();
   test_spike();
+  test_bounded();
   test_saturation();
   test_stuck();
   test_nav_inject();
