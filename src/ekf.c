@@ -48,6 +48,7 @@ bn_ekf_cfg bn_ekf_cfg_default(void)
     c.floor_var[BN_EKF_SG + i] = BN_R(1e-14);
   }
   c.gate = BN_R(16.0);
+  c.f_tau_s = BN_R(60.0);
   return c;
 }
 
@@ -66,7 +67,8 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
     if (cfg->scale_states && (!bn_pos(cfg->sa_sigma[i]) || !bn_pos(cfg->sg_sigma[i])))
       return BN_E_ARG;
   }
-  if (!bn_pos(cfg->p0_ba_scale) || !bn_pos(cfg->p0_bg_scale) || !bn_pos(cfg->gate))
+  if (!bn_pos(cfg->p0_ba_scale) || !bn_pos(cfg->p0_bg_scale) || !bn_pos(cfg->gate) ||
+      !(cfg->f_tau_s >= BN_R(0.0)) || !bn_isfinite(cfg->f_tau_s))
     return BN_E_ARG;
   f->cfg = *cfg;
   f->n = cfg->scale_states ? (uint8_t)21 : (uint8_t)15;
@@ -97,6 +99,7 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
   f->q_bg_extra = BN_R(0.0);
   f->hook = NULL;
   f->hook_ctx = NULL;
+  f->f_lp[0] = f->f_lp[1] = f->f_lp[2] = BN_R(0.0);
   f->n_predict = f->n_update = f->n_reject = 0;
   return BN_OK;
 }
@@ -253,7 +256,31 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
       }
     }
   }
-  bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, a->f_l_dt, BN_R(1.0));   /* [f_l x] phi */
+  {
+    /* [f_l x] phi with the low-passed f_l plus what of the interval's own
+     * mean stands out of its white noise (bn_ekf.h, "The specific force in
+     * F"); the first prediction starts the low-pass at its mean */
+    bn_real kf = (f->n_predict == 0 || c->f_tau_s <= BN_R(0.0)) ? BN_R(1.0) : T / (c->f_tau_s + T);
+    bn_real vrw = c->vrw_mps_rts[0], thr, fT[3];
+    if (c->vrw_mps_rts[1] > vrw) vrw = c->vrw_mps_rts[1];
+    if (c->vrw_mps_rts[2] > vrw) vrw = c->vrw_mps_rts[2];
+    thr = BN_EKF_F_K * vrw * bn_sqrt(f->q_scale_a / T);
+    for (i = 0; i < 3; ++i) {
+      bn_real fm = a->f_l_dt[i] / T, d;
+      f->f_lp[i] += kf * (fm - f->f_lp[i]);
+      d = fm - f->f_lp[i];
+      if (c->f_tau_s <= BN_R(0.0))
+        d = BN_R(0.0);
+      else if (d > thr)
+        d -= thr;
+      else if (d < -thr)
+        d += thr;
+      else
+        d = BN_R(0.0);
+      fT[i] = (f->f_lp[i] + d) * T;
+    }
+    bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, fT, BN_R(1.0));
+  }
   bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_VEL, a->w_c_dt, -BN_R(1.0));  /* -[(2we+wel) x] dv */
   bn_set_skew(f->F, BN_EKF_ATT, BN_EKF_ATT, a->w_il_dt, -BN_R(1.0)); /* -[w_il x] phi */
   /* vertical gravity gradient: g decreases 2 g / R per metre of height */

@@ -30,6 +30,25 @@
  * trapezoid rule, P = Phi (P + Qd/2) Phi^T + Qd/2, Qd = G Qc G^T T with
  * Qc = diag(VRW^2, ARW^2, 2 sigma_ba^2/tau_a, 2 sigma_bg^2/tau_g).
  *
+ * @par The specific force in F (f_tau_s)
+ * [f_l x] is built from
+ *     f_F = f_lp + shrink(f_mean - f_lp, BN_EKF_F_K sigma_f),
+ * with f_mean the interval's mean f_l, f_lp its first-order low-pass of time
+ * constant f_tau_s (per prediction f_lp += T / (f_tau_s + T)
+ * (f_mean - f_lp); f_lp = f_mean at the first), sigma_f = VRW sqrt(q_scale_a
+ * / T) the white noise of f_mean (largest axis) and shrink(d, t) =
+ * sign(d) max(|d| - t, 0) per axis.  Not from f_mean itself: that carries
+ * the accelerometers' white noise (3.7 mm/s^2 at T = 0.1 s), and a filter
+ * that believes a random horizontal f acts on the heading error and then
+ * sees the ZUPT velocity unmoved concludes that the heading error is
+ * small: at rest, where heading is not observable beyond the gyrocompass
+ * limit, the azimuth sigma fell from 4.46 deg (the closed form) to 1.8 deg
+ * in 1000 s (tests/accuracy/test_ekf_heading_unobservable.c).  The
+ * low-pass divides the noise's variance by about 2 f_tau_s / T; the
+ * shrinkage keeps a real acceleration (a move, a vibration: far above
+ * sigma_f) with only its noise-level part removed, and drops what is noise
+ * (above 3 sigma a white sample passes 1e-4 of its variance).  f_tau_s = 0:
+ * f_F = f_mean (the plain linearisation).
  * @par Updates
  * Sequential scalar updates (no matrix inverse), each in Joseph form
  * P = (I - K h) P (I - K h)^T + K R K^T (computed in O(n^2) for a row h),
@@ -72,6 +91,10 @@ enum {
   BN_EKF_HEALTH_QUAT = 4       /**< attitude quaternion norm drifted */
 };
 
+/** Threshold, in white-noise sigmas, above which an interval's mean
+ *  specific force counts as real in F (see "The specific force in F"). */
+#define BN_EKF_F_K BN_R(3.0)
+
 /** Noise model and initial uncertainty; units in the member names.
  *  Per-axis values are body x, y, z. */
 typedef struct {
@@ -91,6 +114,7 @@ typedef struct {
   bn_real p0_bg_scale;         /**< initial gyro bias sigma / bg_sigma (1) */
   bn_real floor_var[BN_EKF_NMAX]; /**< variance floors, per state (unit^2) */
   bn_real gate;                /**< chi-square gate on nu^2/S (1 dof): 16 = 4 sigma */
+  bn_real f_tau_s;             /**< low-pass of f_l in F (s; 0: none); see above */
 } bn_ekf_cfg;
 
 /** The result of one scalar update (PX4 EKF2 style). */
@@ -147,12 +171,14 @@ typedef struct bn_ekf_s {
   bn_real q_scale_a, q_scale_g, q_bg_extra;
   bn_ekf_hook_fn hook;                  /**< NULL, or the prediction observer */
   void *hook_ctx;                       /**< its context */
+  bn_real f_lp[3];                      /**< low-passed f_l for F (m/s^2, ENU) */
   uint32_t n_predict, n_update, n_reject;
 } bn_ekf;
 
 /** Defaults for an LN-200-class IMU (docs/filter.md lists them with sources):
  *  VRW 0.07 m/s/sqrt(h), ARW 0.07 deg/sqrt(h), accel bias 300 ug (1 h),
- *  gyro bias 1 deg/h (1 h), scale factors off, gate 16 (4 sigma). */
+ *  gyro bias 1 deg/h (1 h), scale factors off, gate 16 (4 sigma), f_l in
+ *  F low-passed over 60 s. */
 bn_ekf_cfg bn_ekf_cfg_default(void);
 
 /**

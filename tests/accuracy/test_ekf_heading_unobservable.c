@@ -14,14 +14,14 @@
  * 4.478 deg (the Gauss-Markov bias decays by 3 % in 1000 s, a little less
  * information).  Tolerance: -0.5 % / +1 % of 4.464 deg.
  *
- * 1. Error-free samples: the filter must stay at the bound (passes).
- * 2. The same with the accelerometers' white noise in the samples: printed,
- *    not asserted.  bn_ekf_predict builds [f_l x] from the noisy sum and the
- *    azimuth sigma falls to 1.8 deg (ZUPT sigma 1 mm/s): the spurious heading
- *    information docs/drilling.md describes, for the core's owners.
- * 3. The noise in the samples, the interval sum's horizontal part replaced by
- *    the noise-free value before each prediction (the proposed core fix):
- *    back at the bound (asserted: it shows where the information comes from).
+ * 1. Error-free samples: the filter must stay at the bound.
+ * 2. The accelerometers' white noise in the samples, the core's default
+ *    (f_l in F low-passed over f_tau_s = 60 s, bn_ekf.h): at the bound too
+ *    (asserted, the same tolerance).
+ * 3. The same with f_tau_s = 0, [f_l x] from each interval's noisy mean:
+ *    printed, not asserted: the azimuth sigma falls to 1.8 deg (ZUPT sigma
+ *    1 mm/s), the spurious heading information that the low-pass removes
+ *    (it was the core's behaviour before; docs/drilling.md).
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,8 +46,8 @@ static double gauss(void)
   return sqrt(-2.0 * log(u1)) * cos(2.0 * PI * u2);
 }
 
-/* mode 0: exact samples; 1: accelerometer noise; 2: noise + noise-free F */
-static double sigma_psi_after(int mode, double zupt_sigma, double *combo_limit_deg)
+/* mode 0: exact samples; 1: accelerometer noise; f_tau: bn_ekf_cfg.f_tau_s */
+static double sigma_psi_after(int mode, double f_tau, double zupt_sigma, double *combo_limit_deg)
 {
   const double d2r = PI / 180.0, dph = d2r / 3600.0, lat = 51.08 * d2r;
   bn_mech_cfg mc = bn_mech_cfg_default();
@@ -71,6 +71,7 @@ static double sigma_psi_after(int mode, double zupt_sigma, double *combo_limit_d
     c.p0_att_rad[i] = BN_R(1e-3);
   }
   c.p0_att_rad[2] = (bn_real)s0;
+  c.f_tau_s = (bn_real)f_tau;
   if (bn_ekf_init(&f, &c) != BN_OK) return -1.0;
   bn_nav_state_set(&x, (bn_real)lat, BN_R(0.0), BN_R(0.0), v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   for (k = 0; k < 1000; ++k) {
@@ -83,7 +84,6 @@ static double sigma_psi_after(int mode, double zupt_sigma, double *combo_limit_d
     s.dv_b[1] = (bn_real)(mode ? vrw * gauss() : 0.0);
     s.dv_b[2] = (bn_real)g;
     bn_ekf_accumulate(&f, &x, E, &s);
-    if (mode == 2) f.acc.f_l_dt[0] = f.acc.f_l_dt[1] = BN_R(0.0);
     (void)bn_ekf_predict(&f, &x, E);
     (void)bn_ekf_update_zupt(&f, &x, (bn_real)zupt_sigma, NULL);
   }
@@ -97,17 +97,22 @@ static double sigma_psi_after(int mode, double zupt_sigma, double *combo_limit_d
 int main(void)
 {
   double lim = 0.0;
-  double exact = sigma_psi_after(0, 0.001, &lim);
-  double noisy = sigma_psi_after(1, 0.001, &lim);
-  double fixed = sigma_psi_after(2, 0.001, &lim);
+  const double tau = (double)bn_ekf_cfg_default().f_tau_s;
+  double exact = sigma_psi_after(0, tau, 0.001, &lim);
+  double noisy = sigma_psi_after(1, tau, 0.001, &lim);
+  double plain = sigma_psi_after(1, 0.0, 0.001, &lim);
   check_near("closed-form bound (deg)", lim, 4.464, 0.002, 0.0);
   /* -0.5 % / +1 %: the GM decay gives a little less information than the
    * closed form (4.478, +0.3 %); a filter below the bound learns psi alone */
   check_true("exact samples: sigma_psi >= 0.995 x bound", exact >= 0.995 * lim);
   check_near("exact samples: sigma_psi (deg)", exact, lim * 1.0025, 0.0, 0.0075);
-  printf("info accelerometer noise in the samples: sigma_psi %.3f deg (spurious heading "
-         "information from [f_l x] built with the noise)\n", noisy);
-  check_near("noise + noise-free F (the proposed fix): sigma_psi (deg)", fixed, lim * 1.0025,
-             0.0, 0.0075);
+  check_true("noisy samples, f_l low-passed: sigma_psi >= 0.995 x bound", noisy >= 0.995 * lim);
+  check_near("noisy samples, f_l low-passed: sigma_psi (deg)", noisy, lim * 1.0025, 0.0, 0.0075);
+  printf("info f_tau_s = 0 ([f_l x] from each interval's noisy mean): sigma_psi %.3f deg "
+         "(spurious heading information)\n", plain);
+  /* docs/drilling.md's table, its 10 mm/s column (printed) */
+  printf("info ZUPT sigma 10 mm/s: exact %.3f deg, noisy low-passed %.3f deg, noisy "
+         "f_tau_s = 0 %.3f deg\n", sigma_psi_after(0, tau, 0.01, &lim),
+         sigma_psi_after(1, tau, 0.01, &lim), sigma_psi_after(1, 0.0, 0.01, &lim));
   return check_failures();
 }
