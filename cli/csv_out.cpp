@@ -31,7 +31,12 @@ char *format_slow(char *p, double x, int decimals)
     len = static_cast<std::size_t>(r.ptr - tmp);
   }
   const char *s = tmp;
-  if (s[0] == '-' && std::strspn(s, "-0.") == len) {
+  // "-0.000": a negative that rounds to zero loses its sign.  tmp is not
+  // NUL-terminated after to_chars, so the test stays within len (strspn
+  // read past it: valgrind, unit.test_csv_out)
+  bool neg_zero = len > 0 && s[0] == '-';
+  for (std::size_t i = 1; neg_zero && i < len; ++i) neg_zero = s[i] == '0' || s[i] == '.';
+  if (neg_zero) {
     ++s;
     --len;
   }

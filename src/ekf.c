@@ -12,6 +12,7 @@ bn_ekf_cfg bn_ekf_cfg_default(void)
 {
   bn_ekf_cfg c;
   int i;
+  bn_zero_bytes(&c, sizeof c);
   /* LN-200 class (thesis Table 2.1 and Table 3.1; docs/filter.md):
    * ARW 0.07 deg/sqrt(h), VRW 0.07 m/s/sqrt(h), gyro bias 1 deg/h,
    * accel bias 300 micro-g, both as 1 h Gauss-Markov processes. */

@@ -1,6 +1,8 @@
 /* bn_guard: checks of every raw sample before the per-sample path (see bn_guard.h). */
 #include "borenav/bn_guard.h"
 
+#include "borenav/bn_math.h"
+
 #include <math.h>
 #include <stddef.h>
 
@@ -8,6 +10,7 @@ bn_guard_cfg bn_guard_cfg_default(bn_real rate_hz)
 {
   bn_guard_cfg c;
   int i;
+  bn_zero_bytes(&c, sizeof c);
   c.dt_nom_s = (rate_hz > BN_R(0.0)) ? BN_R(1.0) / rate_hz : BN_R(0.0);
   c.dt_min_ratio = BN_R(0.5);
   c.gap_ratio = BN_R(1.5);

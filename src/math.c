@@ -1,6 +1,12 @@
 /* bn_math: vectors, matrices, quaternions, Euler angles (see bn_math.h). */
 #include "borenav/bn_math.h"
 
+void bn_zero_bytes(void *p, unsigned long n)
+{
+  unsigned char *b = (unsigned char *)p;
+  while (n--) *b++ = 0;
+}
+
 
 
 

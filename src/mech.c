@@ -7,6 +7,7 @@
 bn_mech_cfg bn_mech_cfg_default(void)
 {
   bn_mech_cfg c;
+  bn_zero_bytes(&c, sizeof c);
   c.earth = *bn_earth_wgs84();
   c.coning = 1;
   c.sculling = 1;

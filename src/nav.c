@@ -9,6 +9,7 @@ bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
 {
   bn_nav_cfg c;
   bn_real p = BN_R(0.1) * rate_hz;
+  bn_zero_bytes(&c, sizeof c);
   c.mech = bn_mech_cfg_default();
   c.ekf = bn_ekf_cfg_default();
   c.zupt = bn_zupt_cfg_default(rate_hz, BN_R(9.81));
@@ -46,6 +47,7 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   bn_zupt_cfg zc;
   if (!n || !cfg || !x0 || cfg->predict_n < 1 || !(cfg->zupt_sigma_mps > BN_R(0.0)))
     return BN_E_ARG;
+  bn_zero_bytes(n, sizeof *n); /* padding and workspace defined (bn_math.h) */
   n->cfg = *cfg;
   bn_earth_refresh(&n->cfg.mech.earth);
   st = bn_mech_init(&n->mech, &cfg->mech, x0);

@@ -6,6 +6,7 @@
 bn_zupt_cfg bn_zupt_cfg_default(bn_real rate_hz, bn_real g_mps2)
 {
   bn_zupt_cfg c;
+  bn_zero_bytes(&c, sizeof c);
   bn_real dt = BN_R(1.0) / rate_hz;
   bn_real n = BN_R(0.25) * rate_hz;
   c.block_n = (uint16_t)((n < BN_R(5.0)) ? BN_R(5.0) : ((n > BN_R(4000.0)) ? BN_R(4000.0) : n));

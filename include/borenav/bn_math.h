@@ -33,6 +33,13 @@
 extern "C" {
 #endif
 
+/**
+ * Set n bytes at p to zero (the core has no string.h).  The configuration
+ * defaults and bn_nav_init start from zeroed bytes, so that the padding of
+ * an instance is defined: bn_checkpoint_save copies and checksums its raw
+ * bytes (valgrind reported the uninitialised padding; docs/reliability.md).
+ */
+void bn_zero_bytes(void *p, unsigned long n);
 
 /* ---- 3x3 matrices (row-major) --------------------------------------------- */
 void bn_m3_identity(bn_real C[3][3]);
