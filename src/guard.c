@@ -57,6 +57,7 @@ bn_status bn_guard_init(bn_guard *g, const bn_guard_cfg *cfg)
     g->prev_rate[i] = g->prev_raw[i] = BN_R(0.0);
     g->held[i] = g->held_med[i] = g->held_thr[i] = BN_R(0.0);
     g->rep[i] = 0;
+    g->limit[i] = bn_guard_limit(cfg, i);
   }
   g->head = g->count = g->have_prev = g->pending = 0;
   g->sat_run[0] = g->sat_run[1] = 0;
@@ -147,7 +148,7 @@ bn_status bn_guard_step(bn_guard *g, const bn_sample *in, bn_sample *out)
      * measurement: refused like a NaN (and the bound keeps every sum below
      * finite: a held-back 1e306 rad spike once overflowed the gap fill) */
     rate[i] = raw[i] * inv_own;
-    if (!(bn_fabs(rate[i]) <= bn_guard_limit(c, i))) return BN_E_RANGE;
+    if (!(bn_fabs(rate[i]) <= g->limit[i])) return BN_E_RANGE;
     x[i] = raw[i];
   }
   if (gap) {

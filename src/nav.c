@@ -120,10 +120,12 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   x_before = n->mech.x;
   st = bn_mech_step(&n->mech, &s);
   if (st != BN_OK) return st;
-  if (n->cfg.filter) {
+  if (n->cfg.filter &&
+      (n->guard.var_att_rad2 > BN_R(0.0) || n->guard.var_vel_m2ps2 > BN_R(0.0))) {
     /* what a gap or a clipped channel leaves unknown (bn_guard.h); after
      * the mechanization, which may still refuse the sample (the filter
-     * then is as it was) */
+     * then is as it was); nothing to add on a clean sample (bn_ekf_inflate
+     * ignores 0: the test saves its six calls) */
     int i;
     for (i = 0; i < 3; ++i) {
       bn_ekf_inflate(&n->ekf, BN_EKF_ATT + i, n->guard.var_att_rad2);

@@ -116,6 +116,7 @@ typedef struct {
   bn_real held_thr[BN_GUARD_NCH];   /**< the threshold at the suspect */
   uint32_t sat_run[2];   /**< samples in a row with a gyro / accelerometer channel clipped */
   unsigned flags;        /**< BN_GUARD_* of the last sample */
+  bn_real limit[BN_GUARD_NCH]; /**< bn_guard_limit of each channel, set at init */
   bn_real var_att_rad2;  /**< attitude variance to add for the last sample (rad^2, per axis) */
   bn_real var_vel_m2ps2; /**< velocity variance to add for the last sample (m^2/s^2, per axis) */
   uint32_t n_samples;    /**< samples accepted */
