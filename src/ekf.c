@@ -270,14 +270,10 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
       bn_real fm = a->f_l_dt[i] / T, d;
       f->f_lp[i] += kf * (fm - f->f_lp[i]);
       d = fm - f->f_lp[i];
-      if (c->f_tau_s <= BN_R(0.0))
+      if (c->f_tau_s <= BN_R(0.0) || !(bn_fabs(d) > thr))
         d = BN_R(0.0);
-      else if (d > thr)
-        d -= thr;
-      else if (d < -thr)
-        d += thr;
       else
-        d = BN_R(0.0);
+        d -= (d > BN_R(0.0)) ? thr : -thr;
       fT[i] = (f->f_lp[i] + d) * T;
     }
     bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, fT, BN_R(1.0));
