@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "imu_spec.h"
 #include "ln200_log.h"
 #include "option_check.h"
 #include "svg.h"
@@ -164,6 +165,7 @@ void usage(std::FILE *f)
   std::fprintf(
       f,
       "usage: borenav allan LOG --rate HZ [--increments] [--time-column]\n"
+      "                     [--imu NAME|FILE] [--on-bad-line error|skip]\n"
       "                     [-o TABLE.csv] [--svg PLOT.svg]\n"
       "Overlapping Allan deviation of the six channels of a static LN-200 log\n"
       "(docs/formats.md; '-' reads stdin) at octave-spaced tau, plus tau = 1 s and 3 s.\n"
@@ -171,6 +173,12 @@ void usage(std::FILE *f)
       "  --increments    the log holds increments (rad, m/s) instead of rates\n"
       "  --time-column   a leading t_s column; samples are treated as uniform at\n"
       "                  --rate (gaps are counted and reported)\n"
+      "  --imu NAME|FILE IMU specification whose ranges bound the log's values\n"
+      "                  (2 x range, as in borenav replay), default ln200; ideal:\n"
+      "                  no limit\n"
+      "  --on-bad-line error|skip  a bad log line stops the run (default) or is\n"
+      "                  skipped and counted (the summary on stderr; the samples\n"
+      "                  after it are treated as uniform, like a gap)\n"
       "  -o TABLE.csv    the curve: tau_s, m, clusters, adev_wx_dph..adev_wz_dph,\n"
       "                  adev_fx_ug..adev_fz_ug\n"
       "  --svg PLOT.svg  log-log plot of the curves\n"
@@ -190,7 +198,7 @@ int cmd_allan(int argc_in, char **argv_in)
   if (!args.ok()) return args.refuse("allan");
   const int argc = args.argc();
   char **argv = args.argv();
-  std::string log, out_csv, out_svg;
+  std::string log, out_csv, out_svg, imu = "ln200";
   ln200_options opt;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -218,6 +226,18 @@ int cmd_allan(int argc_in, char **argv_in)
       opt.increments = true;
     } else if (a == "--time-column") {
       opt.time_column = true;
+    } else if (a == "--imu") {
+      const char *v = need("an IMU specification (name or file)");
+      if (!v) return EXIT_USAGE;
+      imu = v;
+    } else if (a == "--on-bad-line") {
+      const char *v = need("error or skip");
+      if (!v) return EXIT_USAGE;
+      if (std::string(v) != "error" && std::string(v) != "skip") {
+        std::fprintf(stderr, "borenav allan: --on-bad-line: '%s' is not error or skip\n", v);
+        return EXIT_USAGE;
+      }
+      opt.on_bad_skip = std::string(v) == "skip";
     } else if (a == "-o") {
       const char *v = need("a file name");
       if (!v) return EXIT_USAGE;
@@ -239,6 +259,13 @@ int cmd_allan(int argc_in, char **argv_in)
     usage(stderr);
     return EXIT_USAGE;
   }
+  {
+    std::string ierr;
+    if (!imu_spec_set_log_limits(imu, opt, ierr)) {
+      std::fprintf(stderr, "%s\n", ierr.c_str());
+      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;  // as replay
+    }
+  }
   std::FILE *f = log == "-" ? stdin : std::fopen(log.c_str(), "rb");
   if (!f) {
     std::fprintf(stderr, "%s:0: cannot open: %s\n", log.c_str(), std::strerror(errno));
@@ -251,15 +278,17 @@ int cmd_allan(int argc_in, char **argv_in)
     ln200_record r;
     std::string err;
     int st;
-    while ((st = rd.next(r, err)) == 1) {
+    while ((st = next_reporting_skips(rd, r, err, stderr)) == 1) {
       for (int k = 0; k < 6; ++k)
         ch[static_cast<std::size_t>(k)].push_back(opt.increments ? r.raw[k] / r.dt_s : r.raw[k]);
     }
     if (f != stdin) std::fclose(f);
-    if (st < 0) {
-      std::fprintf(stderr, "%s\n", err.c_str());
-      return EXIT_DATA;
-    }
+    if (st < 0) std::fprintf(stderr, "%s\n", err.c_str());
+    // every line accounted for when one was skipped or rejected (replay's
+    // summary, docs/cli.md)
+    if (rd.skipped_total() > 0 || st < 0)
+      std::fprintf(stderr, "borenav allan: input %s\n", rd.summary().c_str());
+    if (st < 0) return EXIT_DATA;
     if (rd.gaps() > 0)
       std::fprintf(stderr, "borenav allan: %ld time gaps; samples treated as uniform at %g Hz\n",
                    rd.gaps(), opt.rate_hz);

@@ -14,6 +14,7 @@
 #include "calib_file.h"
 #include "calib_fit.h"
 #include "commands.h"
+#include "imu_spec.h"
 #include "ln200_log.h"
 #include "option_check.h"
 #include "table_io.h"
@@ -49,6 +50,11 @@ const char *const kHelp =
     "  --max-tilt DEG       largest angle of a window's gravity from its nominal\n"
     "                       cube orientation (deg), default 5\n"
     "  --time-column, --increments   log forms as in borenav replay\n"
+    "  --imu NAME|FILE      IMU specification whose ranges bound the log's values\n"
+    "                       (2 x range, as in borenav replay), default ln200;\n"
+    "                       ideal: no limit\n"
+    "  --on-bad-line error|skip  a bad log line stops the run (default) or is\n"
+    "                       skipped and counted (the summary on stderr)\n"
     "  -h, --help           this text\n"
     "Output: a report on stdout (windows, both methods, residuals, standard\n"
     "deviations) and the calibration file.  Exit: 0 ok, 1 bad log or a log that\n"
@@ -58,7 +64,8 @@ struct options {
   std::string log, out, method = "lsq";
   double rate_hz = 0, lat_deg = 0, h_m = 0;
   bool have_rate = false, have_lat = false, have_h = false;
-  bool time_column = false, increments = false;
+  bool time_column = false, increments = false, skip_bad = false;
+  std::string imu = "ln200";
   double block_s = 1.0;
   segment_options seg;
 };
@@ -134,6 +141,16 @@ int parse(int argc, char **argv, options &o)
       o.time_column = true;
     } else if (a == "--increments") {
       o.increments = true;
+    } else if (a == "--imu") {
+      ok = value();
+      o.imu = v;
+    } else if (a == "--on-bad-line") {
+      ok = value();
+      if (ok && v != "error" && v != "skip") {
+        err = "--on-bad-line: '" + v + "' is not error or skip";
+        ok = false;
+      }
+      o.skip_bad = v == "skip";
     } else if (a == "-" || a[0] != '-') {
       if (!o.log.empty()) {
         err = "more than one LOG given";
@@ -180,22 +197,30 @@ int cmd_calibrate(int argc_in, char **argv_in)
   const double lat = o.lat_deg * 3.14159265358979323846 / 180.0;
   const double g = gravity(E, lat, o.h_m), we = E->we_rps;
 
+  ln200_options lo;
+  lo.rate_hz = o.rate_hz;
+  lo.time_column = o.time_column;
+  lo.increments = o.increments;
+  lo.on_bad_skip = o.skip_bad;
+  {
+    std::string ierr;
+    if (!imu_spec_set_log_limits(o.imu, lo, ierr)) {
+      std::fprintf(stderr, "%s\n", ierr.c_str());
+      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;  // as replay
+    }
+  }
   std::FILE *in = (o.log == "-") ? stdin : std::fopen(o.log.c_str(), "rb");
   if (!in) {
     std::fprintf(stderr, "borenav calibrate: cannot open '%s': %s\n", o.log.c_str(),
                  std::strerror(errno));
     return EXIT_IO;
   }
-  ln200_options lo;
-  lo.rate_hz = o.rate_hz;
-  lo.time_column = o.time_column;
-  lo.increments = o.increments;
   ln200_reader reader(in, o.log, lo);
   block_builder bb(std::lround(o.block_s * o.rate_hz));
   ln200_record rec;
   std::string err;
   int got;
-  while ((got = reader.next(rec, err)) > 0) {
+  while ((got = next_reporting_skips(reader, rec, err, stderr)) > 0) {
     double w[3], f[3];
     for (int i = 0; i < 3; ++i) {
       w[i] = o.increments ? rec.raw[i] / rec.dt_s : rec.raw[i];
@@ -204,10 +229,12 @@ int cmd_calibrate(int argc_in, char **argv_in)
     bb.add(rec.t_s, rec.dt_s, rec.line_no, w, f);
   }
   if (in != stdin) std::fclose(in);
-  if (got < 0) {
-    std::fprintf(stderr, "%s\n", err.c_str());
-    return EXIT_DATA;
-  }
+  if (got < 0) std::fprintf(stderr, "%s\n", err.c_str());
+  // every line accounted for when one was skipped or rejected (replay's
+  // summary, docs/cli.md)
+  if (reader.skipped_total() > 0 || got < 0)
+    std::fprintf(stderr, "borenav calibrate: input %s\n", reader.summary().c_str());
+  if (got < 0) return EXIT_DATA;
   bb.finish();
   std::vector<static_window> win;
   if (!find_static_windows(bb.blocks(), o.seg, win, err)) {

@@ -355,4 +355,12 @@ void imu_spec_log_limits(const imu_spec &spec, const std::string &name, ln200_op
   lo.limit_note = note;
 }
 
+bool imu_spec_set_log_limits(const std::string &name_or_path, ln200_options &lo, std::string &err)
+{
+  imu_spec spec;
+  if (!imu_spec_load(name_or_path, spec, err)) return false;
+  imu_spec_log_limits(spec, name_or_path, lo);
+  return true;
+}
+
 }  // namespace bn

@@ -131,5 +131,11 @@ std::string imu_spec_format(const imu_spec &spec);
 constexpr double kLogLimitMargin = 2.0;
 void imu_spec_log_limits(const imu_spec &spec, const std::string &name, ln200_options &lo);
 
+// For the commands that read an LN-200 log without navigating (allan,
+// calibrate): load --imu NAME_OR_PATH and set lo's magnitude limits from it
+// (imu_spec_log_limits).  false with err (the loader's message) when it does
+// not load.
+bool imu_spec_set_log_limits(const std::string &name_or_path, ln200_options &lo, std::string &err);
+
 }  // namespace bn
 #endif

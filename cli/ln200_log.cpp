@@ -357,4 +357,12 @@ int ln200_reader::next(ln200_record &r, std::string &err)
   }
 }
 
+int next_reporting_skips(ln200_reader &r, ln200_record &rec, std::string &err, std::FILE *f)
+{
+  int g;
+  while ((g = r.next(rec, err)) == 2)
+    if (r.skipped_total() <= kSkipWarnings) std::fprintf(f, "%s (line skipped)\n", err.c_str());
+  return g;
+}
+
 }  // namespace bn

@@ -149,5 +149,14 @@ class ln200_reader {
   double t_start_ = 0.0;
 };
 
+// The first kSkipWarnings skipped lines are reported one by one; the rest
+// only in the summary.
+constexpr long kSkipWarnings = 10;
+
+// r.next() for a command: each skipped line's reason ("... (line skipped)")
+// on f for the first kSkipWarnings of them, then the next line.  Returns
+// what next() returns, never 2.
+int next_reporting_skips(ln200_reader &r, ln200_record &rec, std::string &err, std::FILE *f);
+
 }  // namespace bn
 #endif

@@ -802,14 +802,7 @@ int cmd_replay(int argc, char **argv)
   // from its first line leaves no output behind.
   ln200_record rec;
   std::string err;
-  const long kMaxSkipWarnings = 10;
-  auto read_next = [&]() -> int {
-    int g;
-    while ((g = reader.next(rec, err)) == 2)
-      if (reader.skipped_total() <= kMaxSkipWarnings)
-        std::fprintf(stderr, "%s (line skipped)\n", err.c_str());
-    return g;
-  };
+  auto read_next = [&]() -> int { return next_reporting_skips(reader, rec, err, stderr); };
   int got = read_next();
   bool summarised = false;
   auto close_in = [&] {
@@ -820,7 +813,7 @@ int cmd_replay(int argc, char **argv)
     // was skipped or rejected
     if (!o.quiet || reader.skipped_total() > 0 || reader.rejected_line() > 0)
       std::fprintf(stderr, "borenav replay: input %s%s\n", reader.summary().c_str(),
-                   reader.skipped_total() > kMaxSkipWarnings ? " (the first 10 skipped lines shown)" : "");
+                   reader.skipped_total() > kSkipWarnings ? " (the first 10 skipped lines shown)" : "");
   };
   if (got < 0) {
     std::fprintf(stderr, "%s\n", err.c_str());

@@ -171,3 +171,26 @@ bn_rel(opt_calibrate_block 2 "--block: 0 is out of the valid range \\(0, 3600\\]
        "calibrate|${bn_rel_log}|--rate|1|--lat|51|--height|0|--block=0|-o|${bn_rel_dir}/x.cfg")
 bn_rel(opt_plot_vs 2 "--vs-azimuth: 1000 is out of the valid range \\[-360, 360\\] deg" "plot|${bn_rel_log}|--vs-azimuth|1000")
 bn_rel(opt_plot_ellipse_scale 2 "--ellipse-scale: -1 is out of the valid range \\(0, 1e\\+06\\]" "plot|${bn_rel_log}|--ellipse-scale=-1")
+
+# --- allan and calibrate read the LN-200 log with replay's limits (--imu,
+# default ln200: 2 x range) and its --on-bad-line.  A static log of 20 good
+# lines with one absurd gyro reading at line 11 (written here).
+string(REPEAT "0 0 7.29e-5 0 0 9.81\n" 10 bn_rel_ten)
+file(WRITE ${bn_rel_dir}/static_bad.log "${bn_rel_ten}0 0 50 0 0 9.81\n${bn_rel_ten}")
+set(bn_rel_sb ${bn_rel_dir}/static_bad.log)
+bn_rel(allan_range 1 "static_bad\\.log:11: column 3 \\(wz\\): 50 rad/s is beyond the sensor's limit of 34\\.91 rad/s \\(2 x the --imu ln200 range.*borenav allan: input [^ ]*static_bad\\.log: 11 lines = 10 samples used \\+ 0 comment/blank \\+ 0 skipped \\+ 1 rejected"
+       "allan|${bn_rel_sb}|--rate|1")
+bn_rel(allan_skip 0 "static_bad\\.log:11: [^\n]* \\(line skipped\\)\nborenav allan: input [^ ]*static_bad\\.log: 21 lines = 20 samples used \\+ 0 comment/blank \\+ 1 skipped \\(1 absurd magnitude from line 11\\) \\+ 0 rejected"
+       "allan|${bn_rel_sb}|--rate|1|--on-bad-line|skip")
+# no range, no limit: all 21 lines are samples, nothing to report
+bn_rel(allan_ideal 0 "^$" "allan|${bn_rel_sb}|--rate|1|--imu|ideal")
+bn_rel(allan_bad_value 2 "--on-bad-line: 'ignore' is not error or skip" "allan|${bn_rel_sb}|--rate|1|--on-bad-line|ignore")
+bn_rel(allan_imu_missing 3 "cannot open" "allan|${bn_rel_sb}|--rate|1|--imu|${bn_rel_dir}/no_such.imu")
+bn_rel(calibrate_range 1 "static_bad\\.log:11: column 3 \\(wz\\): 50 rad/s is beyond the sensor's limit of 34\\.91 rad/s.*borenav calibrate: input [^ ]*static_bad\\.log: 11 lines = 10 samples used \\+ 0 comment/blank \\+ 0 skipped \\+ 1 rejected"
+       "calibrate|${bn_rel_sb}|--rate|1|--lat|51|--height|0|-o|${bn_rel_dir}/x.cfg")
+# skipped and counted; the one-position log then cannot be calibrated (exit 1
+# for that, after the summary)
+bn_rel(calibrate_skip 1 "borenav calibrate: input [^ ]*static_bad\\.log: 21 lines = 20 samples used \\+ 0 comment/blank \\+ 1 skipped \\(1 absurd magnitude from line 11\\) \\+ 0 rejected"
+       "calibrate|${bn_rel_sb}|--rate|1|--lat|51|--height|0|--on-bad-line|skip|-o|${bn_rel_dir}/x.cfg")
+bn_rel(calibrate_bad_value 2 "--on-bad-line: 'ignore' is not error or skip"
+       "calibrate|${bn_rel_sb}|--rate|1|--lat|51|--height|0|--on-bad-line|ignore|-o|${bn_rel_dir}/x.cfg")
