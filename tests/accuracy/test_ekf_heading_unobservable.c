@@ -22,6 +22,13 @@
  *    printed, not asserted: the azimuth sigma falls to 1.8 deg (ZUPT sigma
  *    1 mm/s), the spurious heading information that the low-pass removes
  *    (it was the core's behaviour before; docs/drilling.md).
+ * 4. The tool moving (printed, not asserted: a known failure): 100 s at
+ *    rest (ZUPT), then accelerating north at 5 mm/s^2 to 0.05 m/s and on
+ *    at that speed, aided by the along-hole and the two cross-axis
+ *    (borehole) rows, 0.1 s steps.  A heading error turns the velocity and
+ *    the tool axis together: the bound is the same, and the filter falls
+ *    below it (3.9 deg; the plain F, exact samples, holds it): the
+ *    single-position stations' optimism in miniature (docs/accuracy.md).
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,8 +53,10 @@ static double gauss(void)
   return sqrt(-2.0 * log(u1)) * cos(2.0 * PI * u2);
 }
 
-/* mode 0: exact samples; 1: accelerometer noise; f_tau: bn_ekf_cfg.f_tau_s */
-static double sigma_psi_after(int mode, double f_tau, double zupt_sigma, double *combo_limit_deg)
+/* mode 0: exact samples; 1: accelerometer noise; f_tau: bn_ekf_cfg.f_tau_s;
+ * moving: case 4 above */
+static double sigma_psi_after(int mode, double f_tau, int moving, double zupt_sigma,
+                              double *combo_limit_deg)
 {
   const double d2r = PI / 180.0, dph = d2r / 3600.0, lat = 51.08 * d2r;
   bn_mech_cfg mc = bn_mech_cfg_default();
@@ -74,18 +83,43 @@ static double sigma_psi_after(int mode, double f_tau, double zupt_sigma, double 
   c.f_tau_s = (bn_real)f_tau;
   if (bn_ekf_init(&f, &c) != BN_OK) return -1.0;
   bn_nav_state_set(&x, (bn_real)lat, BN_R(0.0), BN_R(0.0), v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
-  for (k = 0; k < 1000; ++k) {
-    bn_sample s;
-    s.dt_s = BN_R(1.0);
-    s.dtheta_b[0] = BN_R(0.0);
-    s.dtheta_b[1] = (bn_real)(we * cos(lat));
-    s.dtheta_b[2] = (bn_real)(we * sin(lat));
-    s.dv_b[0] = (bn_real)(mode ? vrw * gauss() : 0.0);
-    s.dv_b[1] = (bn_real)(mode ? vrw * gauss() : 0.0);
-    s.dv_b[2] = (bn_real)g;
-    bn_ekf_accumulate(&f, &x, E, &s);
-    (void)bn_ekf_predict(&f, &x, E);
-    (void)bn_ekf_update_zupt(&f, &x, (bn_real)zupt_sigma, NULL);
+  {
+    const double dt = moving ? 0.1 : 1.0, acc = 0.005, v_end = 0.05;
+    const int steps = (int)(1000.0 / dt + 0.5);
+    double vn = 0.0;
+    for (k = 0; k < steps; ++k) {
+      bn_sample s;
+      bn_real v[3];
+      const double a = (moving && k * dt >= 100.0 && vn < v_end) ? acc : 0.0;
+      /* the linearisation point: level, azimuth 0 (body x east, y north),
+       * the nominal velocity (no mechanization here) */
+      v[0] = v[2] = BN_R(0.0);
+      v[1] = (bn_real)vn;
+      bn_nav_state_set(&x, (bn_real)lat, BN_R(0.0), BN_R(0.0), v, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+      s.dt_s = (bn_real)dt;
+      s.dtheta_b[0] = BN_R(0.0);
+      s.dtheta_b[1] = (bn_real)(we * cos(lat) * dt);
+      s.dtheta_b[2] = (bn_real)(we * sin(lat) * dt);
+      s.dv_b[0] = (bn_real)(mode ? vrw * sqrt(dt) * gauss() : 0.0);
+      s.dv_b[1] = (bn_real)(a * dt + (mode ? vrw * sqrt(dt) * gauss() : 0.0));
+      s.dv_b[2] = (bn_real)(g * dt);
+      bn_ekf_accumulate(&f, &x, E, &s);
+      (void)bn_ekf_predict(&f, &x, E);
+      vn += a * dt;
+      v[1] = (bn_real)vn;
+      bn_nav_state_set(&x, (bn_real)lat, BN_R(0.0), BN_R(0.0), v, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+      if (!moving || k * dt < 100.0) {
+        (void)bn_ekf_update_zupt(&f, &x, (bn_real)zupt_sigma, NULL);
+      } else {
+        const bn_real ux[3] = {BN_R(1.0), BN_R(0.0), BN_R(0.0)};
+        const bn_real uy[3] = {BN_R(0.0), BN_R(1.0), BN_R(0.0)};
+        const bn_real uz[3] = {BN_R(0.0), BN_R(0.0), BN_R(1.0)};
+        (void)bn_ekf_update_body_velocity_dir(&f, &x, ux, BN_R(0.0), (bn_real)zupt_sigma, NULL);
+        (void)bn_ekf_update_body_velocity_dir(&f, &x, uy, (bn_real)vn, (bn_real)zupt_sigma, NULL);
+        (void)bn_ekf_update_body_velocity_dir(&f, &x, uz, BN_R(0.0), (bn_real)zupt_sigma, NULL);
+      }
+      bn_ekf_feedback(&f, &x, E);
+    }
   }
   {
     const double wc = we * cos(lat);
@@ -98,9 +132,9 @@ int main(void)
 {
   double lim = 0.0;
   const double tau = (double)bn_ekf_cfg_default().f_tau_s;
-  double exact = sigma_psi_after(0, tau, 0.001, &lim);
-  double noisy = sigma_psi_after(1, tau, 0.001, &lim);
-  double plain = sigma_psi_after(1, 0.0, 0.001, &lim);
+  double exact = sigma_psi_after(0, tau, 0, 0.001, &lim);
+  double noisy = sigma_psi_after(1, tau, 0, 0.001, &lim);
+  double plain = sigma_psi_after(1, 0.0, 0, 0.001, &lim);
   check_near("closed-form bound (deg)", lim, 4.464, 0.002, 0.0);
   /* -0.5 % / +1 %: the GM decay gives a little less information than the
    * closed form (4.478, +0.3 %); a filter below the bound learns psi alone */
@@ -112,7 +146,16 @@ int main(void)
          "(spurious heading information)\n", plain);
   /* docs/drilling.md's table, its 10 mm/s column (printed) */
   printf("info ZUPT sigma 10 mm/s: exact %.3f deg, noisy low-passed %.3f deg, noisy "
-         "f_tau_s = 0 %.3f deg\n", sigma_psi_after(0, tau, 0.01, &lim),
-         sigma_psi_after(1, tau, 0.01, &lim), sigma_psi_after(1, 0.0, 0.01, &lim));
+         "f_tau_s = 0 %.3f deg\n", sigma_psi_after(0, tau, 0, 0.01, &lim),
+         sigma_psi_after(1, tau, 0, 0.01, &lim), sigma_psi_after(1, 0.0, 0, 0.01, &lim));
+  /* case 4, the known failure (printed, not asserted): the along-hole and
+   * borehole rows carry phi . (v x u), which cancels only with the
+   * velocity-heading correlation F builds from the acceleration; the
+   * low-pass delays the 5 mm/s^2 start (below the shrinkage's threshold) */
+  printf("info moving (rest, then 5 mm/s^2 to 0.05 m/s north, along-hole + borehole rows, "
+         "bound %.3f deg): exact %.3f deg, noisy %.3f deg; f_tau_s = 0: exact %.3f deg, noisy "
+         "%.3f deg\n", lim, sigma_psi_after(0, tau, 1, 0.01, &lim),
+         sigma_psi_after(1, tau, 1, 0.01, &lim), sigma_psi_after(0, 0.0, 1, 0.01, &lim),
+         sigma_psi_after(1, 0.0, 1, 0.01, &lim));
   return check_failures();
 }
