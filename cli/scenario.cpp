@@ -283,7 +283,14 @@ bool parser::drill_to(const entry &e, double md_to)
                             std::to_string(tr.path_end_md()) + " m)");
   if (std::isnan(next_conn_m_))
     next_conn_m_ = std::isnan(first_conn_m_) ? tr.path_start_md() + stand_m_ : first_conn_m_;
-  while (tr.md().end_value() < md_to - 1e-12) {
+  // The loop ends within 1 um of the target: a stretch's end is the sum of
+  // its pieces, rounded, and 1e-12 m was below the rounding past about
+  // 9 km MD (ulp 1.8e-12 m at 10 km): a last stretch that could not move
+  // the sum looped for ever, appending pieces (the fuzzer: drill = 50003 ran
+  // out of memory).  A stretch that does not move the depth is refused.
+  const double kMdTol = 1e-6;
+  while (tr.md().end_value() < md_to - kMdTol) {
+    const double md_before = tr.md().end_value();
     double stop = md_to;
     bool conn = false;
     if (!conn_list_.empty()) {
@@ -304,6 +311,9 @@ bool parser::drill_to(const entry &e, double md_to)
       }
     }
     stretch(stop);
+    if (!(tr.md().end_value() > md_before))
+      return fail(e.line, "drill: the depth does not advance at " + std::to_string(md_before) +
+                              " m (rop_mph too small for the depth's rounding?)");
     if (conn) {
       connection();
       if (conn_list_.empty()) next_conn_m_ += stand_m_;

@@ -126,6 +126,24 @@ int main()
       check_near("connection depth (m)", stops[i], want[i], 1e-9, 0.0);
   }
 
+  // 4b. A deep target: the loop that drills to it ended 1e-12 m short of
+  //     the target, below the depth's rounding past about 9 km MD, and a
+  //     last stretch that could not move the sum looped for ever (the
+  //     fuzzer's scenario: drill = 50003 ran out of memory).  It must parse,
+  //     reach the target within 1 um, and stop at every stand.
+  {
+    const char *text =
+        "station = 1000, 30, 120\nstation = 110000, 30, 1\ndrill = 50003\nhold = 1\n";
+    scenario sc;
+    if (check_true("parse a 50 km target", parse_scenario(text, "deep", ".", sc, err))) {
+      kinematics km;
+      sc.traj->eval(sc.duration_s, km);
+      check_near("drilled to 50003 m", km.md_m, 50003.0, 1e-6, 0.0);
+    } else {
+      std::printf("%s\n", err.c_str());
+    }
+  }
+
   // 5. lever arm
   {
     const char *text =
