@@ -233,11 +233,11 @@ int cmd_allan(int argc_in, char **argv_in)
     } else if (a == "--on-bad-line") {
       const char *v = need("error or skip");
       if (!v) return EXIT_USAGE;
-      if (std::string(v) != "error" && std::string(v) != "skip") {
-        std::fprintf(stderr, "borenav allan: --on-bad-line: '%s' is not error or skip\n", v);
+      std::string err;
+      if (!on_bad_line_value(v, opt.on_bad_skip, err)) {
+        std::fprintf(stderr, "borenav allan: %s\n", err.c_str());
         return EXIT_USAGE;
       }
-      opt.on_bad_skip = std::string(v) == "skip";
     } else if (a == "-o") {
       const char *v = need("a file name");
       if (!v) return EXIT_USAGE;
@@ -263,7 +263,7 @@ int cmd_allan(int argc_in, char **argv_in)
     std::string ierr;
     if (!imu_spec_set_log_limits(imu, opt, ierr)) {
       std::fprintf(stderr, "%s\n", ierr.c_str());
-      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;  // as replay
+      return data_or_io(ierr);
     }
   }
   std::FILE *f = log == "-" ? stdin : std::fopen(log.c_str(), "rb");

@@ -145,12 +145,7 @@ int parse(int argc, char **argv, options &o)
       ok = value();
       o.imu = v;
     } else if (a == "--on-bad-line") {
-      ok = value();
-      if (ok && v != "error" && v != "skip") {
-        err = "--on-bad-line: '" + v + "' is not error or skip";
-        ok = false;
-      }
-      o.skip_bad = v == "skip";
+      ok = value() && on_bad_line_value(v, o.skip_bad, err);
     } else if (a == "-" || a[0] != '-') {
       if (!o.log.empty()) {
         err = "more than one LOG given";
@@ -206,7 +201,7 @@ int cmd_calibrate(int argc_in, char **argv_in)
     std::string ierr;
     if (!imu_spec_set_log_limits(o.imu, lo, ierr)) {
       std::fprintf(stderr, "%s\n", ierr.c_str());
-      return ierr.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;  // as replay
+      return data_or_io(ierr);
     }
   }
   std::FILE *in = (o.log == "-") ? stdin : std::fopen(o.log.c_str(), "rb");

@@ -51,4 +51,17 @@ int inline_args::refuse(const char *cmd) const
   return EXIT_USAGE;
 }
 
+bool on_bad_line_value(const std::string &v, bool &skip, std::string &err)
+{
+  skip = v == "skip";
+  if (v == "error" || skip) return true;
+  err = "--on-bad-line: '" + v + "' is not error or skip";
+  return false;
+}
+
+int data_or_io(const std::string &err)
+{
+  return err.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
+}
+
 }  // namespace bn

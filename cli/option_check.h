@@ -17,6 +17,14 @@ namespace bn {
 bool number_in(const std::string &opt, const std::string &text, double lo, bool lo_open,
                double hi, bool hi_open, const char *unit, double &v, std::string &err);
 
+// The value of --on-bad-line (replay, allan, calibrate): "error" or "skip";
+// false with "--on-bad-line: 'V' is not error or skip".
+bool on_bad_line_value(const std::string &v, bool &skip, std::string &err);
+
+// The exit code of a file that could not be read: EXIT_IO when it cannot be
+// opened, else EXIT_DATA (bad data), as docs/cli.md's table.
+int data_or_io(const std::string &err);
+
 // The arguments with every "--name=value" split into "--name" "value", so a
 // subcommand's parser sees one form.  flags: the options that take no value;
 // "--flag=..." is refused (error() says so).

@@ -433,12 +433,7 @@ int parse_options(int argc, char **argv, options &o)
     } else if (a == "--increments") {
       ok = flag(o.increments);
     } else if (a == "--on-bad-line") {
-      ok = value(v);
-      if (ok && v != "error" && v != "skip") {
-        err = "--on-bad-line: '" + v + "' is not error or skip";
-        ok = false;
-      }
-      o.skip_bad = ok && v == "skip";
+      ok = value(v) && on_bad_line_value(v, o.skip_bad, err);
     } else if (a == "--quiet") {
       ok = flag(o.quiet);
     } else if (a == "--follow") {
@@ -505,12 +500,6 @@ int parse_options(int argc, char **argv, options &o)
   return -1;
 }
 
-// The exit code of a file that could not be read: 3 when it cannot be
-// opened (I/O), else 1 (bad data), as docs/cli.md's table.
-int data_or_io(const std::string &err)
-{
-  return err.find("cannot open") != std::string::npos ? EXIT_IO : EXIT_DATA;
-}
 
 const char *status_name(bn_status s)
 {
