@@ -29,6 +29,20 @@ static void bn_zupt_clear_block(bn_zupt *z)
   z->sdf2 = z->sdw2 = BN_R(0.0);
   z->acc_s = BN_R(0.0);
   z->smf = z->smf2 = z->smw = z->smw2 = BN_R(0.0);
+  z->sjf = z->sjw = BN_R(0.0);
+}
+
+/* Residual variance of y_j, j = 0..W-1, about its least-squares line, from
+ * sy = sum y, syy = sum y^2, sjy = sum j y (W - 2 degrees of freedom):
+ *   SSE = Syy - Sjy^2 / Sjj,  Syy = syy - sy^2/W,  Sjy = sjy - sj sy / W,
+ *   Sjj = W (W^2 - 1) / 12  (the centred sum of j^2; sj = W (W - 1) / 2). */
+static bn_real bn_zupt_detrended_var(bn_real sy, bn_real syy, bn_real sjy, bn_real W)
+{
+  bn_real Syy = syy - sy * sy / W;
+  bn_real Sjy = sjy - BN_R(0.5) * (W - BN_R(1.0)) * sy;
+  bn_real Sjj = W * (W * W - BN_R(1.0)) / BN_R(12.0);
+  bn_real sse = Syy - Sjy * Sjy / Sjj;
+  return (sse > BN_R(0.0)) ? sse / (W - BN_R(2.0)) : BN_R(0.0);
 }
 
 bn_status bn_zupt_init(bn_zupt *z, const bn_zupt_cfg *cfg)
@@ -36,7 +50,7 @@ bn_status bn_zupt_init(bn_zupt *z, const bn_zupt_cfg *cfg)
   bn_real W, nu;
   int i;
   if (!z || !cfg) return BN_E_ARG;
-  if (cfg->block_n < 2 || !(cfg->sf_mps2 > BN_R(0.0)) || !(cfg->sw_rps > BN_R(0.0)) ||
+  if (cfg->block_n < 3 || !(cfg->sf_mps2 > BN_R(0.0)) || !(cfg->sw_rps > BN_R(0.0)) ||
       !(cfg->g_mps2 > BN_R(0.0)) || !(cfg->z_margin >= BN_R(0.0)) || cfg->enter_blocks < 1 ||
       !(cfg->tol_f_mps2 >= BN_R(0.0)) || !(cfg->tol_w_rps >= BN_R(0.0)))
     return BN_E_ARG;
@@ -82,7 +96,9 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
     z->m0w = nw;
   }
   {
-    bn_real df = nf - z->m0f, dw = nw - z->m0w;
+    bn_real df = nf - z->m0f, dw = nw - z->m0w, j = (bn_real)z->k;
+    z->sjf += j * df;
+    z->sjw += j * dw;
     z->smf += df;
     z->smf2 += df * df;
     z->smw += dw;
@@ -129,10 +145,8 @@ int bn_zupt_step(bn_zupt *z, const bn_sample *s)
     }
     z->T = T;
     {
-      bn_real vf = (z->smf2 - z->smf * z->smf / W) / (W - BN_R(1.0));
-      bn_real vw = (z->smw2 - z->smw * z->smw / W) / (W - BN_R(1.0));
-      z->noise_f_mps2 = bn_sqrt(vf > BN_R(0.0) ? vf : BN_R(0.0));
-      z->noise_w_rps = bn_sqrt(vw > BN_R(0.0) ? vw : BN_R(0.0));
+      z->noise_f_mps2 = bn_sqrt(bn_zupt_detrended_var(z->smf, z->smf2, z->sjf, W));
+      z->noise_w_rps = bn_sqrt(bn_zupt_detrended_var(z->smw, z->smw2, z->sjw, W));
     }
     z->block_s = z->acc_s;
     if (T < z->threshold) {

@@ -63,12 +63,16 @@ typedef struct {
   bn_real sdf[3], sdw[3], sdf2, sdw2;
   /* results of the last complete block */
   bn_real T;             /**< last test statistic */
-  bn_real noise_f_mps2;  /**< last block's rms deviation of |f| about its mean (m/s^2):
-                              the measured noise, vibration included; the magnitude, so
-                              that a turning tool (gravity turning in body axes) does
-                              not count as noise */
+  bn_real noise_f_mps2;  /**< last block's rms deviation of |f| about its straight-line
+                              fit over the block (m/s^2; W - 2 degrees of freedom): the
+                              measured noise, vibration included; the magnitude, so that
+                              a turning tool (gravity turning in body axes) does not
+                              count as noise, and about a line, so that a turn's ramp
+                              (|w| rising 2.5 deg/s in a 0.25 s block at 10 deg/s^2)
+                              does not either */
   bn_real noise_w_rps;   /**< the same for |w| (rad/s) */
   bn_real m0f, m0w, smf, smf2, smw, smw2; /**< block sums of |f|, |w| about the first sample's */
+  bn_real sjf, sjw;      /**< block sums of j (|f| - m0f), j (|w| - m0w), j = 0..W-1 */
   bn_real f_mean[3];     /**< last block mean specific force (m/s^2) */
   bn_real w_mean[3];     /**< last block mean rate (rad/s) */
   bn_real block_s;       /**< length of the last block (s) */
@@ -83,7 +87,7 @@ typedef struct {
  *  ARW 0.07 deg/sqrt(h); tolerances 3 x (300 ug, 1 deg/h); z = 5. */
 bn_zupt_cfg bn_zupt_cfg_default(bn_real rate_hz, bn_real g_mps2);
 
-/** @return BN_OK; BN_E_ARG for a block shorter than 2 or a non-positive sigma. */
+/** @return BN_OK; BN_E_ARG for a block shorter than 3 samples (the noise has W - 2 degrees of freedom) or a non-positive sigma. */
 bn_status bn_zupt_init(bn_zupt *z, const bn_zupt_cfg *cfg);
 
 /**

@@ -9,7 +9,14 @@
  *    amplitude (the thesis tested 3-40 g p-p), zero mean motion: never
  *    stationary;
  *  - a slow rotation (1 deg/s) at rest otherwise: never stationary;
- *  - a forced schedule overrides the decision.
+ *  - a forced schedule overrides the decision;
+ *  - the measured noise (noise_f_mps2, noise_w_rps, what noise adaptation
+ *    reads): white noise of known sigma on |f| and |w| gives that sigma
+ *    (mean variance over 300 blocks within 4 %: its relative sd is
+ *    sqrt(2 / (300 (W - 2))) = 0.8 %), and a smooth ramp in |w| and |f|
+ *    (a toolface turn starting: 10 deg/s^2, and its lever-arm term) gives
+ *    none: the noise is measured about the block's line, not its mean
+ *    (the mean-removed estimate would be 0.29 x the ramp's rise).
  * The threshold is chi-square based (bn_zupt.h); the count of missed and
  * false decisions is printed.
  */
@@ -75,6 +82,41 @@ static int run(const scenario *sc, double T, int *blocks, int *first_stationary)
   return st;
 }
 
+/* Feeds `nblk` blocks of |f| = g + af j dt + sf n, |w| = w0 + aw j dt + sw n
+ * (n unit normal, j the sample index in the block, restarting each block) and
+ * returns the mean over blocks of noise_f^2 and noise_w^2. */
+static void noise_run(double rate, int nblk, double af, double sf, double w0, double aw,
+                      double sw, double *vf, double *vw)
+{
+  const double g = 9.81;
+  double dt = 1.0 / rate;
+  bn_zupt z;
+  bn_zupt_cfg c = bn_zupt_cfg_default((bn_real)rate, (bn_real)g);
+  bn_test_rng r = {2027u, 0, 0.0};
+  int b = 0, j = 0;
+  *vf = *vw = 0.0;
+  bn_zupt_init(&z, &c);
+  while (b < nblk) {
+    bn_sample s;
+    double f = g + af * j * dt + sf * bn_test_randn(&r);
+    double w = w0 + aw * j * dt + sw * bn_test_randn(&r);
+    s.dt_s = (bn_real)dt;
+    s.dv_b[0] = s.dv_b[1] = BN_R(0.0);
+    s.dtheta_b[0] = s.dtheta_b[1] = BN_R(0.0);
+    s.dv_b[2] = (bn_real)(f * dt);
+    s.dtheta_b[2] = (bn_real)(w * dt);
+    ++j;
+    if (bn_zupt_step(&z, &s) == 1) {
+      *vf += (double)z.noise_f_mps2 * (double)z.noise_f_mps2;
+      *vw += (double)z.noise_w_rps * (double)z.noise_w_rps;
+      ++b;
+      j = 0;
+    }
+  }
+  *vf /= nblk;
+  *vw /= nblk;
+}
+
 int main(void)
 {
   int nb, first, st;
@@ -96,6 +138,41 @@ int main(void)
   st = run(&rot, 120.0, &nb, &first);
   printf("rotating 1 deg/s: %d of %d blocks stationary\n", st, nb);
   check_near("rotating 1 deg/s: false stationary blocks", (double)st, 0.0, 0.0, 0.0);
+  {
+    /* white noise: 0.01 m/s^2 and 0.01 rad/s per sample at 400 Hz, about
+     * g and 0.5 rad/s (a magnitude near zero would fold the noise) */
+    double vf, vw, sf = 0.01, sw = 0.01;
+    noise_run(400.0, 300, 0.0, sf, 0.5, 0.0, sw, &vf, &vw);
+    printf("white noise: measured sigma f %.5f m/s^2, w %.5f rad/s (true %.5f, %.5f)\n",
+           sqrt(vf), sqrt(vw), sf, sw);
+    check_near("white noise: measured |f| variance / true", vf / (sf * sf), 1.0, 0.04, 0.0);
+    check_near("white noise: measured |w| variance / true", vw / (sw * sw), 1.0, 0.04, 0.0);
+  }
+  {
+    /* a ramp: |w| rising 10 deg/s^2 from the Earth rate (a 0.25 s block:
+     * 2.5 deg/s), |f| 0.5 m/s^2/s. Without noise what is measured is
+     * rounding only. Bound: 2 % of the detector's own per-sample sigma (what
+     * noise adaptation divides by, nav.c; in quadrature with the sensor's
+     * noise it adds 0.02 % to that ratio); float's one-pass sums leave
+     * 0.12 % (|f|) and 1.07 % (|w|), double 1e-8. With the sensor's noise
+     * added, the measured variance is the sensor's (4 %, as above). The
+     * mean-removed estimate was 0.29 of the rise: 5x (|f|) and 31x (|w|)
+     * the per-sample sigma, taken for vibration. */
+    double vf, vw, aw = 10.0 * PI / 180.0, af = 0.5, Tb = 0.25, sfs, sws;
+    bn_zupt_cfg c = bn_zupt_cfg_default(BN_R(400.0), BN_R(9.81));
+    sfs = (double)c.sf_mps2;
+    sws = (double)c.sw_rps;
+    noise_run(400.0, 20, af, 0.0, 7.292115e-5, aw, 0.0, &vf, &vw);
+    printf("ramp: measured sigma f %.3g m/s^2 (rise %.3g, sensor %.3g), w %.3g rad/s "
+           "(rise %.3g, sensor %.3g)\n", sqrt(vf), af * Tb, sfs, sqrt(vw), aw * Tb, sws);
+    check_near("ramp: measured |f| noise / sensor sigma", sqrt(vf) / sfs, 0.0, 0.02, 0.0);
+    check_near("ramp: measured |w| noise / sensor sigma", sqrt(vw) / sws, 0.0, 0.02, 0.0);
+    noise_run(400.0, 300, af, sfs, 0.1, aw, sws, &vf, &vw);
+    printf("ramp + sensor noise: measured / sensor sigma f %.4f, w %.4f\n", sqrt(vf) / sfs,
+           sqrt(vw) / sws);
+    check_near("ramp + noise: measured |f| variance / sensor's", vf / (sfs * sfs), 1.0, 0.04, 0.0);
+    check_near("ramp + noise: measured |w| variance / sensor's", vw / (sws * sws), 1.0, 0.04, 0.0);
+  }
   {
     bn_zupt z;
     bn_zupt_cfg c = bn_zupt_cfg_default(BN_R(400.0), BN_R(9.81));

@@ -144,29 +144,31 @@ elseif(STEP STREQUAL "lab")
     near("error-free free inertial, largest vertical" ${E_UP} 0.147 0.05)
   endif()
   traj(lab_aligned.csv data/sim/lab_1hz_truth.csv)
-  near("aligned, largest horizontal" ${E_MAXH} 115 0.05)
+  near("aligned, largest horizontal" ${E_MAXH} 78.7 0.05)
   near("aligned, largest vertical" ${E_UP} 0.053 0.1)
   near("aligned, largest azimuth" ${E_AZI} 5.40 0.02)
-  near("aligned, end horizontal" ${E_ENDH} 11.1 0.05)
+  near("aligned, end horizontal" ${E_ENDH} 10.8 0.05)
   traj(lab_true_start.csv data/sim/lab_1hz_truth.csv)
-  near("true start, largest horizontal" ${E_MAXH} 113 0.05)
+  near("true start, largest horizontal" ${E_MAXH} 78.8 0.05)
   near("true start, largest vertical" ${E_UP} 0.049 0.1)
-  near("true start, largest azimuth" ${E_AZI} 0.81 0.05)
-  near("true start, end horizontal" ${E_ENDH} 6.2 0.05)
+  near("true start, largest azimuth" ${E_AZI} 0.79 0.05)
+  near("true start, end horizontal" ${E_ENDH} 5.8 0.05)
 
 elseif(STEP STREQUAL "vibration")
   set(T data/imu/vibration_test_ln200_1hz_truth.csv)
   traj(vib_height_only.csv ${T})
-  # free of ZUPT: tens of kilometres, +-10 %; the end north +-12 %: the float
-  # build ends 9.8 % off the double one there (-15.26 km against -16.91 km;
-  # east 6.2 %, the largest 1.7 %, azimuth 3.1 %)
-  near("height only, end north" ${E_ENDN} -16900 0.12)
-  near("height only, end east" ${E_ENDE} 25900 0.1)
-  near("height only, largest horizontal" ${E_MAXH} 31000 0.1)
-  near("height only, largest azimuth" ${E_AZI} 5.01 0.05)
+  # free of ZUPT: tens of kilometres, +-10 %; the end east +-15 %: it is
+  # the small part of a 26 km error (4.0 km), so the float build's 0.3 % of
+  # the whole (measured: -25.68 km / 4.08 km against -25.62 km / 3.99 km)
+  # is 2.3 % of it, and another libm's flipped quantization step may move it
+  # by several times that
+  near("height only, end north" ${E_ENDN} -25600 0.1)
+  near("height only, end east" ${E_ENDE} 3990 0.15)
+  near("height only, largest horizontal" ${E_MAXH} 25900 0.1)
+  near("height only, largest azimuth" ${E_AZI} 6.78 0.05)
   # name; end north; end east; largest horizontal; largest vertical; largest azimuth
-  foreach(w "fixed_noise;-2407;-334;2495;0.49;5.60" "forward;-49.9;-74.0;390;0.036;6.31"
-            "backward;-49.9;-74.0;290;0.34;6.31" "smoothed;-49.9;-74.0;89.3;0.024;5.96")
+  foreach(w "fixed_noise;-2407;-334;2495;0.49;5.60" "forward;-55.7;-69.0;390;0.036;6.49"
+            "backward;-55.7;-69.0;291;0.36;6.49" "smoothed;-55.7;-69.0;88.7;0.024;6.12")
     list(GET w 0 r)
     list(GET w 1 n)
     list(GET w 2 e)
