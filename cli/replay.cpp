@@ -172,8 +172,9 @@ const char *const kHelp =
     "zupt_ratio,zaru_ratio,height_ratio (the largest normalised test ratio of\n"
     "the last update of each kind; > 1 was rejected by its gate), flags (the\n"
     "bn_nav_solution flag bits, docs/formats.md: 64 gap, 128 spike, 256\n"
-    "saturated, 512 stuck, ...).  At the end a line on stderr counts the\n"
-    "sensor-stream faults.\n"
+    "saturated, 512 stuck, 1024 attitude lost, 2048 re-aligned, ...).  At the\n"
+    "end a line on stderr counts the sensor-stream faults and the attitude\n"
+    "losses.\n"
     "Exit: 0 ok, 1 bad log line, 2 bad usage or option value, 3 I/O error,\n"
     "4 navigation failure (docs/cli.md).\n";
 
@@ -1271,6 +1272,14 @@ int cmd_replay(int argc, char **argv)
                  static_cast<unsigned>(nav.n_axial), static_cast<unsigned>(nav.n_borehole),
                  static_cast<unsigned>(nav.ekf.n_reject), static_cast<unsigned>(nav.n_resets),
                  static_cast<unsigned>(n_vib));
+  if (o.filter() && nav.n_lost)
+    std::fprintf(stderr,
+                 "borenav replay: attitude losses: %u (a clip or gap beyond the filter's "
+                 "small-angle model; rows flagged 1024), re-alignments at rest: %u (flag 2048)%s\n",
+                 static_cast<unsigned>(nav.n_lost), static_cast<unsigned>(nav.n_realign),
+                 nav.att_lost ? "; still lost at the end: its azimuth is a single-position "
+                                "gyrocompass's, not yet within 5 deg"
+                              : "");
   return EXIT_OK;
 }
 

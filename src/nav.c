@@ -3,6 +3,7 @@
 
 #include <stddef.h>
 
+#include "borenav/bn_align.h"
 #include "borenav/bn_math.h"
 
 bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
@@ -70,6 +71,9 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   n->zupt_rej_run = 0;
   n->vibrating = 0;
   n->vib_run = 0;
+  n->att_lost = 0;
+  n->ra_T = BN_R(0.0);
+  n->n_realign = n->n_lost = 0;
   n->lpf = NULL;
   bn_v3_set(n->w_b_rps, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   return BN_OK;
@@ -85,8 +89,113 @@ static void bn_nav_count(bn_nav *n, const bn_ekf_innov *inf, int k)
     }
 }
 
+/* A completed detector block while the attitude is lost (bn_nav.h, "Attitude
+ * lost and re-aligned"): add it to the stationary period's sums, or start
+ * them afresh when the tool moves; at a stationary block re-align from the
+ * period so far.
+ *
+ * The covariance of the new attitude error, to first order (conventions of
+ * bn_ekf.h: C = exp([phi x]) C_est, bias errors dba = b_a,est - b_a, dbg
+ * likewise; body-frame biases seen in ENU as da = C dba, dg = C dbg).  The
+ * period's means are f_b - dba + n_f and w_b - dbg + n_w, n_f, n_w the
+ * white noise averaged over T (variances VRW^2/T, ARW^2/T per axis).  The
+ * levelling makes C_est (f_b - dba + n_f) vertical, so
+ *   phi_E = da'_N / g,  phi_N = -da'_E / g      (da' = C (dba - n_f))
+ * and the gyrocompass puts no rate on the estimated East axis, so
+ *   phi_U = dg'_E / (We cos lat) + tan(lat) phi_N   (dg' = C (dbg - n_w)).
+ * So phi = Ja dba + Jg dbg + noise: the new attitude errors are a function
+ * of the bias errors, not independent of them.  Written in P (J the 3 x n
+ * row block with Ja, Jg at the bias states):
+ *   P_phi,x   = J P_.,x                  (every state x but phi)
+ *   P_phi,phi = J P J^T + Ja Na Ja^T + Jg Ng Jg^T
+ * Decorrelating instead (each block's alignment an independent look) told
+ * the filter at every block anew that the tilt is known, and the ZUPTs,
+ * which see g tilt + da, shrank the horizontal accelerometer bias sigma
+ * from 2.8e-3 to 5e-4 m/s^2 in 10 s of rest against a 2e-3 error
+ * (tests/unit/test_nav_realign).  The scale-factor states are left out of J
+ * (the Earth rate times 1e-4 is below the noise). */
+static void bn_nav_realign_block(bn_nav *n)
+{
+  const bn_zupt *z = &n->zupt;
+  bn_ekf *f = &n->ekf;
+  bn_real fb[3], wb[3], C[3][3], g, wn, tl, Ja[3][3], Jg[3], JP[3][BN_EKF_NMAX];
+  bn_real Q[3][3];
+  int i, j, k, lost = 0;
+  if (!z->stationary) {
+    n->ra_T = BN_R(0.0);
+    return;
+  }
+  if (!(n->ra_T > BN_R(0.0))) {
+    bn_v3_set(n->ra_f, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+    bn_v3_set(n->ra_w, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  }
+  bn_v3_axpy(n->ra_f, z->block_s, z->f_mean, n->ra_f);
+  bn_v3_axpy(n->ra_w, z->block_s, z->w_mean, n->ra_w);
+  n->ra_T += z->block_s;
+  bn_v3_scale(n->ra_f, BN_R(1.0) / n->ra_T, fb);
+  bn_v3_scale(n->ra_w, BN_R(1.0) / n->ra_T, wb);
+  g = bn_v3_norm(fb);
+  wn = n->cfg.mech.earth.we_r * bn_cos(n->mech.x.lat_rad);
+  if (bn_align_coarse(fb, wb, C) != BN_OK || !(wn > BN_R(1e-3) * n->cfg.mech.earth.we_r))
+    return; /* no usable Earth rate (a pole) or gravity: stay lost */
+  tl = bn_tan(n->mech.x.lat_rad);
+  /* Ja: rows E, N, U of phi, columns the body bias axes (C's North row
+   * over g, minus its East row over g, tan(lat) times the second); Jg: the
+   * U row only, C's East row over wn */
+  for (k = 0; k < 3; ++k) {
+    Ja[0][k] = C[1][k] / g;
+    Ja[1][k] = -C[0][k] / g;
+    Ja[2][k] = -tl * C[0][k] / g;
+    Jg[k] = C[0][k] / wn;
+  }
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < f->n; ++j) {
+      bn_real v = BN_R(0.0);
+      for (k = 0; k < 3; ++k) v += Ja[i][k] * f->P[BN_EKF_BA + k][j];
+      if (i == 2)
+        for (k = 0; k < 3; ++k) v += Jg[k] * f->P[BN_EKF_BG + k][j];
+      JP[i][j] = v;
+    }
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      bn_real v = BN_R(0.0);
+      for (k = 0; k < 3; ++k) {
+        v += JP[i][BN_EKF_BA + k] * Ja[j][k];
+        v += Ja[i][k] * Ja[j][k] * f->cfg.vrw_mps_rts[k] * f->cfg.vrw_mps_rts[k] / n->ra_T;
+      }
+      if (j == 2)
+        for (k = 0; k < 3; ++k) v += JP[i][BN_EKF_BG + k] * Jg[k];
+      if (i == 2 && j == 2)
+        for (k = 0; k < 3; ++k)
+          v += Jg[k] * Jg[k] * f->cfg.arw_rad_rts[k] * f->cfg.arw_rad_rts[k] / n->ra_T;
+      Q[i][j] = v;
+    }
+  for (i = 0; i < 3; ++i) {
+    for (j = 0; j < f->n; ++j)
+      if (j < BN_EKF_ATT || j >= BN_EKF_ATT + 3) f->P[BN_EKF_ATT + i][j] = f->P[j][BN_EKF_ATT + i] = JP[i][j];
+    for (j = 0; j < 3; ++j) f->P[BN_EKF_ATT + i][BN_EKF_ATT + j] = BN_R(0.5) * (Q[i][j] + Q[j][i]);
+    f->x[BN_EKF_ATT + i] = BN_R(0.0);
+    if (!(f->P[BN_EKF_ATT + i][BN_EKF_ATT + i] < BN_NAV_ATT_LOST_VAR)) lost = 1;
+  }
+  /* F's low-passed specific force (bn_ekf.h) still holds the gravity the
+   * lost attitude put into the horizontal, which F would read as a steady
+   * acceleration that shows the heading: it restarts from the aligned one */
+  bn_m3_mulv((const bn_real(*)[3])C, fb, f->f_lp);
+  bn_dcm_to_q((const bn_real(*)[3])C, n->mech.x.q_b2l);
+  (void)bn_q_normalize(n->mech.x.q_b2l);
+  bn_v3_set(n->mech.x.q_lo, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  n->flags |= BN_NAV_REALIGNED;
+  n->n_realign++;
+  /* the rates so far are in the alignment: the next ZARU takes only later
+   * ones, or it would count the period's rate noise twice */
+  bn_v3_set(n->w_sum, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  n->w_T = BN_R(0.0);
+  if (!lost) n->att_lost = 0;
+}
+
 bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
 {
+  int block;
   bn_sample s, gs, u;
   bn_nav_state x_before;
   bn_real dth_raw[3];
@@ -131,11 +240,18 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
       bn_ekf_inflate(&n->ekf, BN_EKF_ATT + i, n->guard.var_att_rad2);
       bn_ekf_inflate(&n->ekf, BN_EKF_VEL + i, n->guard.var_vel_m2ps2);
     }
+    for (i = 0; i < 3; ++i)
+      if (n->ekf.P[BN_EKF_ATT + i][BN_EKF_ATT + i] > BN_NAV_ATT_LOST_VAR && !n->att_lost) {
+        n->att_lost = 1; /* beyond the small-angle model (bn_nav.h) */
+        n->ra_T = BN_R(0.0);
+        n->n_lost++;
+      }
   }
   /* 2. stationary detector on the compensated, unfiltered sample; each
    *    completed block also measures the sensor noise, which sets the
    *    filter's process noise (vibration: thesis sec. 3.3) */
-  if (bn_zupt_step(&n->zupt, &u) == 1 && n->cfg.filter && n->cfg.adapt_noise) {
+  block = bn_zupt_step(&n->zupt, &u) == 1;
+  if (block && n->cfg.filter && n->cfg.adapt_noise) {
     bn_real ka = n->zupt.noise_f_mps2 / n->zupt.cfg.sf_mps2;
     bn_real kg = n->zupt.noise_w_rps / n->zupt.cfg.sw_rps;
     /* vibration is sustained: a single noisy block is more likely the start
@@ -163,6 +279,9 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   if (n->vibrating) n->flags |= BN_NAV_VIBRATING;
   /* 3. interval sums with the state before the step */
   if (n->cfg.filter) bn_ekf_accumulate(&n->ekf, &x_before, E, &s);
+  /* a lost attitude is re-aligned from the stationary blocks (bn_nav.h) */
+  if (block && n->att_lost && n->cfg.filter) bn_nav_realign_block(n);
+  if (n->att_lost) n->flags |= BN_NAV_ATT_LOST;
   n->n_samples++;
   bn_v3_scale(s.dtheta_b, BN_R(1.0) / s.dt_s, n->w_b_rps);
   if (n->zupt.stationary) {
@@ -205,7 +324,10 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
       bn_nav_count(n, n->last_zupt, 3);
       n->n_zupt++;
       n->flags |= BN_NAV_ZUPT_DONE;
-      if (n->cfg.zaru && n->w_T > BN_R(0.0)) {
+      /* not while the attitude is lost: the rate it expects (the Earth's,
+       * through the attitude) is then wrong by tens of deg/h, which the
+       * update would put into the gyro bias that the re-alignment needs */
+      if (n->cfg.zaru && n->w_T > BN_R(0.0) && !n->att_lost) {
         bn_real wm[3], sig;
         bn_v3_scale(n->w_sum, BN_R(1.0) / n->w_T, wm);
         /* the mean of white rate noise over w_T: ARW / sqrt(w_T) (largest axis) */

@@ -14,6 +14,35 @@
  *   5. every predict_n samples: bn_ekf_predict, then while stationary
  *      bn_ekf_update_zupt and bn_ekf_update_zaru (mean rate since the last
  *      ZARU), then bn_ekf_feedback
+ *
+ * @par Attitude lost and re-aligned
+ * A gyro clip (or a gap) leaves attitude errors the guard cannot repair; its
+ * variance goes into the filter.  Once an attitude variance exceeds
+ * BN_NAV_ATT_LOST_VAR ((5 deg)^2) the errors are beyond the filter's
+ * small-angle model: a tilt error of degrees puts gravity into the computed
+ * horizontal specific force, which F ([f_l x], bn_ekf.h) reads as an
+ * acceleration that makes the heading observable, so the first ZUPTs after
+ * the clip "measure" the heading (accuracy.stream_saturating before this:
+ * 0.05 deg of sigma against 20 deg of error).  The attitude is then lost
+ * (n->att_lost) until a stationary period re-aligns it: the detector
+ * blocks of the period are summed (mean specific force f_b and rate w_b,
+ * compensated, over T seconds), and at every stationary block the attitude
+ * is replaced by the coarse alignment from them (bn_align_coarse: gravity
+ * and the Earth rate, any orientation; no linearisation, whatever the
+ * error), the error estimate zeroed, and the attitude rows of P written as
+ * what the alignment's errors are: a linear function of the filter's bias
+ * errors plus the period's averaged noise (src/nav.c derives it), not an
+ * independent look (BN_NAV_REALIGNED).  The loss ends when the attitude
+ * variances are within the small-angle bound; until then each stationary
+ * period re-aligns afresh and the rows carry BN_NAV_ATT_LOST.  While lost,
+ * no ZARU (the Earth rate it expects comes through the lost attitude and
+ * would go into the gyro biases the re-alignment needs); at a re-alignment
+ * the ZARU's rate sum restarts (those rates are in the alignment) and F's
+ * low-passed specific force restarts from the aligned gravity (the lost
+ * attitude had put gravity into its horizontal).  The re-alignment's
+ * azimuth is a single-position gyrocompass's over T: about 6 deg for an
+ * LN-200 over 25 s at 51 N, 2-3 deg over 3 min.
+ *
  * Aiding that arrives from outside (height from the pipe tally, later
  * measured depth) goes through bn_nav_aid_*() whenever it is available.
  * The firmware's ISR and `borenav replay` call exactly this.
@@ -65,8 +94,16 @@ enum {
   BN_NAV_GAP = BN_GUARD_GAP,             /**< samples were lost before this one: bridged */
   BN_NAV_SPIKE = BN_GUARD_SPIKE,         /**< a channel was held back as a spike suspect */
   BN_NAV_SATURATED = BN_GUARD_SATURATED, /**< a channel is at its range */
-  BN_NAV_STUCK = BN_GUARD_STUCK          /**< a channel repeats one raw value (stuck) */
+  BN_NAV_STUCK = BN_GUARD_STUCK,         /**< a channel repeats one raw value (stuck) */
+  BN_NAV_ATT_LOST = 1024,  /**< the attitude is lost (file comment): not yet re-aligned
+                                within the small-angle bound */
+  BN_NAV_REALIGNED = 2048  /**< the attitude was re-aligned from a stationary period at
+                                this step (file comment) */
 };
+
+/** Attitude variance (rad^2, (5 deg)^2) beyond which the attitude is lost
+ *  and re-aligned at the next stationary period (file comment). */
+#define BN_NAV_ATT_LOST_VAR BN_R(7.615435e-3)
 
 typedef struct {
   bn_nav_cfg cfg;
@@ -85,6 +122,12 @@ typedef struct {
   uint8_t zupt_rej_run;    /**< ZUPT epochs rejected in a row */
   uint8_t vibrating;       /**< vibration declared (vib_blocks noisy blocks in a row) */
   uint8_t vib_run;         /**< noisy detector blocks in a row */
+  uint8_t att_lost;        /**< 1 while the attitude is lost (file comment) */
+  bn_real ra_f[3], ra_w[3]; /**< sums of the stationary blocks' mean f (m/s) and w (rad)
+                                 times their length, while lost */
+  bn_real ra_T;            /**< their length (s) */
+  uint32_t n_realign;      /**< re-alignments (BN_NAV_REALIGNED) */
+  uint32_t n_lost;         /**< attitude losses (att_lost 0 -> 1) */
   /** optional vibration low-pass (thesis sec. 2.5.4), caller-owned, NULL by
    *  default: applied after the detector, which must see the unfiltered
    *  signal, and before the mechanization; set it after bn_nav_init */

@@ -5,9 +5,10 @@
 //   traj_error TRAJ TRUTH [NAME<=V|NAME>=V ...]
 // MIN_END_H_M: the end error must be at least this (a scenario-is-hard check).
 // Named bounds (the sensor-stream tests): NAME is max_h, end_h (horizontal,
-// m), max_up, end_up (m) or max_az (deg); in that form at least half of the
-// rows must match the truth's times, and the sigma check is reported, not
-// asserted.
+// m), max_up, end_up (m), max_az (deg) or max_az_z (the largest |azimuth
+// error| / sigma_azimuth_deg over the rows: the 1-sigma's honesty, for a
+// trajectory with that column); in that form at least half of the rows must
+// match the truth's times, and the sigma check is reported, not asserted.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,12 +33,12 @@ int main(int argc, char **argv)
   }
   int ae = a.col("east_m"), an = a.col("north_m"), au = a.col("up_m"), aa = a.col("azimuth_deg");
   int te = t.col("east_m"), tn = t.col("north_m"), tu = t.col("up_m"), ta = t.col("azimuth_deg");
-  int at = a.col("t_s"), tt = t.col("t_s");
+  int at = a.col("t_s"), tt = t.col("t_s"), asz = a.col("sigma_azimuth_deg");
   if (ae < 0 || an < 0 || te < 0 || tn < 0 || at < 0 || tt < 0 || a.rows.empty()) {
     std::fprintf(stderr, "traj_error: missing columns or rows\n");
     return 2;
   }
-  double mh = 0, mn = 0, me = 0, mu = 0, maz = 0, eh = 0, en = 0, ee = 0, eu = 0;
+  double mh = 0, mn = 0, me = 0, mu = 0, maz = 0, eh = 0, en = 0, ee = 0, eu = 0, mz = 0;
   std::size_t j = 0, matched = 0;
   for (const auto &r : a.rows) {
     double ts = r[static_cast<std::size_t>(at)];
@@ -54,6 +55,10 @@ int main(int argc, char **argv)
     me = std::fmax(me, std::fabs(de));
     mu = std::fmax(mu, std::fabs(du));
     maz = std::fmax(maz, std::fabs(da));
+    if (asz >= 0) {
+      const double sz = r[static_cast<std::size_t>(asz)];
+      mz = (sz > 0.0) ? std::fmax(mz, std::fabs(da) / sz) : HUGE_VAL;
+    }
     eh = std::hypot(dn, de);
     en = dn;
     ee = de;
@@ -74,13 +79,16 @@ int main(int argc, char **argv)
               "end north %.2f m, east %.2f m, horizontal %.2f m\n", mn, me, mh, mu, maz, en, ee, eh);
   if (named) {
     std::printf("rows matched %zu of %zu: max_h %.3f m, end_h %.3f m, max_up %.3f m, end_up %.3f m, "
-                "max_az %.4f deg\n", matched, a.rows.size(), mh, eh, mu, eu, maz);
+                "max_az %.4f deg", matched, a.rows.size(), mh, eh, mu, eu, maz);
+    if (asz >= 0) std::printf(", max_az_z %.3f", mz);
+    std::printf("\n");
     if (matched * 2 < a.rows.size()) {
       std::fprintf(stderr, "traj_error: fewer than half of the rows matched the truth's times\n");
       return 2;
     }
-    const std::map<std::string, double> e = {
+    std::map<std::string, double> e = {
         {"max_h", mh}, {"end_h", eh}, {"max_up", mu}, {"end_up", eu}, {"max_az", maz}};
+    if (asz >= 0) e["max_az_z"] = mz;
     // the sigma count is printed above; these bounds are on the errors only
     // (the tests also bound runs with a guard action off)
     int bad = 0;

@@ -32,8 +32,11 @@ bn_stream_test(spiky ${d}/spiky.imu ln200 spike 1 1 "max_h<=0.3|end_h<=0.08|max_
 bn_stream_test(gappy ${d}/gappy.imu ln200 drop 0 1 "max_h<=0.3|max_up<=0.05"
                --no-gap-fill "max_up>=0.3")
 # gyros saturating at 5 deg/s in 10 deg/s turns (the edge: within 1.5 LSB
-# of the range counts as clipped, about 0.2 % more samples)
-bn_stream_test(saturating ${d}/saturating.imu ${d}/saturating.imu sat 20 1 "end_h>=1" "" "")
+# of the range counts as clipped, about 0.2 % more samples); the clips lose
+# the attitude, re-aligned at the holds (bn_nav.h): the azimuth error stays
+# within 3 of its own sigmas on every row (measured 1.99 at the first
+# re-alignment; before the re-alignment, 20 deg against 0.05 deg: 400)
+bn_stream_test(saturating ${d}/saturating.imu ${d}/saturating.imu sat 20 1 "end_h>=1|max_az_z<=3" "" "")
 # a channel frozen for 0.5 s, rate 2e-4 per sample
 bn_stream_test(stuck ${d}/stuck.imu ln200 stuck 0 1 "max_h<=0.3|end_h<=0.08" "" "")
 # false alarms under vibration: the thesis's vibration test (five 2-min
