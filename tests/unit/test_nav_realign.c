@@ -3,9 +3,12 @@
  * (bn_nav.h, "Attitude lost and re-aligned").  Closed-form readings of an
  * LN-200 (white noise and biases, seeded) at 51 N: 120 s at rest with the
  * attitude given, a 90 deg turn about the body z axis at 10 deg/s with the
- * gyros' range set to 5 deg/s (the z gyro reads 5 deg/s: the navigation
- * misses 45 deg of heading), then 180 s at rest.  The truth is the
+ * gyros' range set to 5 deg/s (the z gyro's output, noise included, pins
+ * at 5 deg/s: the navigation misses 45 deg of heading), then 180 s at
+ * rest.  The truth is the
  * closed-form attitude.  Checks:
+ *  - at the end of the turn the azimuth error (45 deg) lies within 3 of its
+ *    sigma (the guard's inflation for the clipped excess);
  *  - the clip loses the attitude (BN_NAV_ATT_LOST) and the rest re-aligns it
  *    (BN_NAV_REALIGNED), and the loss ends within the rest;
  *  - at 20 s into the rest and at the end, the azimuth error lies within 3
@@ -105,9 +108,10 @@ int main(void)
     s.dt_s = (bn_real)dt;
     for (i = 0; i < 3; ++i) {
       double w = C[1][i] * w_ie[1] + C[2][i] * w_ie[2] + (i == 2 ? wz : 0.0) + bg[i];
-      if (w > range) w = range; /* the gyro clips at its range */
+      w += arw / sqrt(dt) * bn_test_randn(&rng);
+      if (w > range) w = range; /* the gyro's output clips at its range, noise and all */
       if (w < -range) w = -range;
-      s.dtheta_b[i] = (bn_real)(w * dt + arw * sqrt(dt) * bn_test_randn(&rng));
+      s.dtheta_b[i] = (bn_real)(w * dt);
       s.dv_b[i] = (bn_real)((C[2][i] * g + ba[i]) * dt + vrw * sqrt(dt) * bn_test_randn(&rng));
     }
     st = bn_nav_step(&nav, &s);
@@ -171,6 +175,10 @@ int main(void)
              (double)sol.sigma_att_rad[0] / DEG, (double)sol.sigma_att_rad[1] / DEG);
       if (k == n2) {
         check_true("the clip left tens of degrees of azimuth error", fabs(e[0]) > 30.0);
+        /* the guard's inflation: the clipped excess, up to the range, as
+         * 1-sigma growing linearly over the clip (bn_guard.h): 45 deg */
+        check_near("end of the clip: azimuth error within 3 sigma", e[0], 0.0,
+                   3.0 * (double)sol.sigma_att_rad[2] / DEG, 0.0);
       } else {
         const char *when = (k == n) ? "at the end" : "20 s into the rest";
         char lab[96];
