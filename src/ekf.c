@@ -528,14 +528,22 @@ bn_status bn_ekf_update_body_velocity(bn_ekf *f, const bn_nav_state *x,
 bn_status bn_ekf_update_body_velocity_dir(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
                                           bn_real v_meas_mps, bn_real sigma_mps, bn_ekf_innov *info)
 {
+  return bn_ekf_update_body_velocity_ref(f, x, u_b, x->v_l, v_meas_mps, sigma_mps, info);
+}
+
+bn_status bn_ekf_update_body_velocity_ref(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
+                                          const bn_real v_ref_l[3], bn_real v_meas_mps,
+                                          bn_real sigma_mps, bn_ekf_innov *info)
+{
   bn_real C[3][3], u_l[3], t[3], h[BN_EKF_NMAX];
   int j;
   bn_att_dcm(x, C);
   bn_m3_mulv((const bn_real(*)[3])C, u_b, u_l);
   bn_h_zero(h);
   /* phi block: -(u_l)^T [v x] = (v x u_l)^T ... row vector r with
-   * r . phi = -u_l . (v x phi) = -phi . (u_l x v) => r = -(u_l x v) = v x u_l */
-  bn_v3_cross(x->v_l, u_l, t);
+   * r . phi = -u_l . (v x phi) = -phi . (u_l x v) => r = -(u_l x v) = v x u_l,
+   * v the true velocity, for which v_ref stands */
+  bn_v3_cross(v_ref_l, u_l, t);
   for (j = 0; j < 3; ++j) {
     h[BN_EKF_VEL + j] = u_l[j];
     h[BN_EKF_ATT + j] = t[j];

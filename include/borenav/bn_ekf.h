@@ -280,6 +280,15 @@ bn_status bn_ekf_update_body_velocity_dir(bn_ekf *f, const bn_nav_state *x, cons
                                           bn_real v_meas_mps, bn_real sigma_mps,
                                           bn_ekf_innov *info);
 
+/** The same with the velocity of the attitude term given: h_phi = -(C
+ *  u_b)^T [v_ref x], v_ref_l (ENU, m/s) the best estimate of the true
+ *  velocity (bn_nav's aids: the estimate's component along the tool axis,
+ *  bn_nav.h); the innovation still uses x->v_l.  bn_ekf_update_body_velocity_dir
+ *  is this with v_ref = x->v_l. */
+bn_status bn_ekf_update_body_velocity_ref(bn_ekf *f, const bn_nav_state *x, const bn_real u_b[3],
+                                          const bn_real v_ref_l[3], bn_real v_meas_mps,
+                                          bn_real sigma_mps, bn_ekf_innov *info);
+
 /** Position in the local ENU frame at the current point: z = dr measured as
  *  (est - meas) in metres E, N, U; mask as above. */
 bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],

@@ -164,6 +164,23 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw);
 /** Height aiding (pipe tally, known TVD): one gated update and feedback. */
 bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m);
 
+/*
+ * The along-hole and borehole rows are linearised at the velocity the hole
+ * allows, not at the estimate's: the true velocity is along the tool axis
+ * (plus the lever arm's w x r), so both take v_ref = (a . v_est) a (a the
+ * estimated axis in l) plus C (w x r) as the v of their attitude term
+ * -u^T [v x] phi (bn_ekf_update_body_velocity_ref).  Linearising at v_est,
+ * which is v + dv, adds (dv x u) . phi to the row: a product of two errors
+ * taken for first-order information, and a velocity error across the axis
+ * then acts as a heading reference that does not exist (the rows cannot
+ * see a heading error, which turns the velocity and the tool axis
+ * together).  The same rule as the observability-constrained EKF's (Huang,
+ * Mourikis and Roumeliotis 2010; Hesch et al. 2014): linearise so that an
+ * unobservable direction stays unobservable.  Measured on the 300 m
+ * single-position well (docs/accuracy.md, "Azimuth"): station azimuth NEES
+ * 33 -> 3.8 (seed 2), with the position 1-sigma growing to match.
+ */
+
 /**
  * Along-hole speed (measured depth): the mean speed along the tool axis
  * a_b (unit, body) over the last depth interval, v = dMD/dt, as a velocity

@@ -11,6 +11,15 @@
  *     attitude constant in l), started with a 5 cm/s velocity error across
  *     the axis and 2 cm/s along it: the borehole constraint and the axial
  *     speed from measured depth at 1 Hz remove both within a minute.
+ *  3. The along-hole speed carries no attitude information: a heading or
+ *     tilt error turns the computed velocity and the computed tool axis
+ *     together, and the tool moves along its axis.  Right after start-up
+ *     (no velocity-attitude correlation yet) with a 5 cm/s velocity error
+ *     across the axis, one bn_nav_aid_axial_speed must leave the attitude
+ *     sigmas as they were (to 1e-9 relative); linearised at the estimate's
+ *     velocity (the core before, bn_nav.h) the row's (dv x u) . phi term
+ *     took 12 % off the E and N attitude sigmas in this one update
+ *     (2.865 -> 2.531 deg; start sigmas 2 mm/s and 2.9 deg).
  */
 #include <math.h>
 #include <stdio.h>
@@ -135,9 +144,43 @@ static void test_inclined_hole(void)
   }
 }
 
+static void test_axial_no_attitude_info(void)
+{
+  bn_nav nav;
+  bn_nav_cfg cfg = bn_nav_cfg_default(BN_R(100.0));
+  bn_nav_state x0;
+  bn_real C[3][3], v0[3] = {0, 0, 0}, a_b[3] = {0, 0, -1}, s0[3], s1[3];
+  const double inc = 60.0 * PI / 180, azi = 45.0 * PI / 180, speed = 0.05;
+  int i;
+  bn_euler_to_dcm((bn_real)inc, BN_R(0.0), (bn_real)azi, C);
+  cfg.filter = 1;
+  cfg.zupt_on = 0;
+  bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)inc, BN_R(0.0),
+                   (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
+  /* moving down the axis (-z body) at 5 cm/s, with 5 cm/s of error along
+   * body y (across the axis, horizontal) */
+  for (i = 0; i < 3; ++i) x0.v_l[i] = (bn_real)(-speed * (double)C[i][2] + 0.05 * (double)C[i][1]);
+  cfg.ekf.p0_vel_mps[0] = cfg.ekf.p0_vel_mps[1] = cfg.ekf.p0_vel_mps[2] = BN_R(0.002);
+  cfg.ekf.p0_att_rad[0] = cfg.ekf.p0_att_rad[1] = cfg.ekf.p0_att_rad[2] = BN_R(0.05);
+  bn_nav_init(&nav, &cfg, &x0);
+  for (i = 0; i < 3; ++i) s0[i] = bn_ekf_sigma(&nav.ekf, BN_EKF_ATT + i);
+  check_true("axial speed applied", bn_nav_aid_axial_speed(&nav, a_b, (bn_real)speed, BN_R(0.002)) == BN_OK);
+  for (i = 0; i < 3; ++i) s1[i] = bn_ekf_sigma(&nav.ekf, BN_EKF_ATT + i);
+  printf("axial speed, 5 cm/s error across the axis: attitude sigmas %.6f %.6f %.6f -> %.6f %.6f "
+         "%.6f deg\n", (double)s0[0] * 180 / PI, (double)s0[1] * 180 / PI, (double)s0[2] * 180 / PI,
+         (double)s1[0] * 180 / PI, (double)s1[1] * 180 / PI, (double)s1[2] * 180 / PI);
+  for (i = 0; i < 3; ++i) {
+    char lab[64];
+    snprintf(lab, sizeof lab, "axial speed: attitude sigma %d after / before", i);
+    check_near(lab, (double)s1[i] / (double)s0[i], 1.0, 1e-9, 0.0);
+  }
+}
+
 int main(void)
 {
   test_row();
   test_inclined_hole();
+  test_axial_no_attitude_info();
   return check_failures();
 }
