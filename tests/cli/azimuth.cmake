@@ -18,6 +18,26 @@ function(bn_az_test name scn seed rate form lat lon h bounds labels timeout)
 endfunction()
 set(bn_az_site 51.0794278 -114.132858 1106.6)
 
+# The same replay set-up (--survey-noise: the 21-state filter with scale
+# factors, the aligned start's azimuth covariance) on the bundled error-free
+# 1 Hz well (data/sim/well_1hz.log, 64 min, 6 stations; under a second, so
+# it also runs under valgrind in .ci/run, where the simulated wells above
+# are too long). Oracle: the simulator's truth. Measured: station azimuth
+# rms 0.016 deg, 0.010 m at TD. Bounds: 0.1 deg and 0.1 m (an ideal IMU
+# leaves only the coarse alignment's and the filter's linearisation), and
+# the NEES at most 1 (the sigmas, 1.05 deg and 0.65 m, are the error
+# model's, not the ideal data's: a filter whose sigma collapsed fails).
+add_test(NAME cli.replay.survey_noise_well
+         COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DCHECK=$<TARGET_FILE:azimuth_check>
+                 -DLOG=${PROJECT_SOURCE_DIR}/data/sim/well_1hz.log
+                 -DTRUTH=${PROJECT_SOURCE_DIR}/data/sim/well_1hz_truth.csv
+                 -DDEPTH=${PROJECT_SOURCE_DIR}/data/sim/well_1hz_depth.csv
+                 -DDIR=${bn_az_dir}/survey_noise_well -DRATE=1 -DFORM=rates
+                 -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
+                 "-DBOUNDS=azi_rms_max=0.1;td_err_max=0.1;azi_nees_max=1;pos_nees_max=1;min_stations=6"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/azimuth.cmake)
+set_tests_properties(cli.replay.survey_noise_well PROPERTIES LABELS cli TIMEOUT 300)
+
 # Two-position indexing at every station (data/sim/twopos.scn, 300 m, seed 1;
 # about 10 s). Measured: azimuth rms 0.77 deg over the 10 inclined stations,
 # mean (error/sigma)^2 3.3, horizontal error at TD 0.54 m (before the rows

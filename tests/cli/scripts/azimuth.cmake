@@ -9,21 +9,33 @@
 # scenarios start with 120 s at rest), ZUPT/ZARU vetoed by the depth,
 # along-hole speed, borehole constraint 0.01 m/s, ZUPT sigma 0.01 m/s, the
 # noise model fixed (no vibration in these runs).
+#   or -DLOG=log -DTRUTH=truth.csv -DDEPTH=depth.csv: replay these (kept)
+#   instead of simulating SCN
 file(MAKE_DIRECTORY ${DIR})
 set(form_opt "")
 if(FORM STREQUAL "increments")
   set(form_opt --increments)
 endif()
-execute_process(COMMAND ${BN} simulate ${SCN} --imu ln200 --seed ${SEED} --time-column
-                        -o ${DIR}/well.log --truth ${DIR}/truth.csv --truth-rate 10
-                        --depth ${DIR}/depth.csv
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "simulate failed (${rc}): ${err}")
+if(DEFINED LOG)
+  set(log ${LOG})
+  set(truth ${TRUTH})
+  set(depth ${DEPTH})
+  set(time_opt "")
+else()
+  set(log ${DIR}/well.log)
+  set(truth ${DIR}/truth.csv)
+  set(depth ${DIR}/depth.csv)
+  set(time_opt --time-column)
+  execute_process(COMMAND ${BN} simulate ${SCN} --imu ln200 --seed ${SEED} --time-column
+                          -o ${log} --truth ${truth} --truth-rate 10 --depth ${depth}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "simulate failed (${rc}): ${err}")
+  endif()
 endif()
-execute_process(COMMAND ${BN} replay ${DIR}/well.log --time-column ${form_opt} --rate ${RATE}
+execute_process(COMMAND ${BN} replay ${log} ${time_opt} ${form_opt} --rate ${RATE}
                         --lat ${LAT} --lon ${LON} --height ${H} --align-seconds 110
-                        --zupt auto --zupt-sigma 0.01 --survey-noise --depth ${DIR}/depth.csv
+                        --zupt auto --zupt-sigma 0.01 --survey-noise --depth ${depth}
                         --depth-still-m 0.0003 --borehole 0.01 --no-noise-adaptation
                         --stations auto --survey-out ${DIR}/stations.csv --output-rate 1
                         -o ${DIR}/traj.csv
@@ -32,8 +44,10 @@ message(STATUS "${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "replay failed (${rc}): ${err}")
 endif()
-file(REMOVE ${DIR}/well.log)
-execute_process(COMMAND ${CHECK} ${DIR}/stations.csv ${DIR}/truth.csv ${BOUNDS}
+if(NOT DEFINED LOG)
+  file(REMOVE ${log})
+endif()
+execute_process(COMMAND ${CHECK} ${DIR}/stations.csv ${truth} ${BOUNDS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)

@@ -9,15 +9,18 @@ rm -rf "$W" && mkdir -p "$W" && cd "$W" || exit 1
 L=$D/sim/well_1hz.log
 ARGS="--rate 1 --lat 51.0794278 --lon -114.132858 --height 1106.6 --attitude 0,0,60 --zupt auto --depth $D/sim/well_1hz_depth.csv --borehole 0.01 --stations auto"
 fail() { echo "FAIL: $*"; exit 1; }
+# the wait between a write and its check, s (FOLLOW_WAIT_S, default 1; .ci/run's
+# memcheck phase sets 5: memcheck is 20-50x slower); every pause scales with it
+S=${FOLLOW_WAIT_S:-1}
 
 # the reference: the complete log
 $B replay "$L" $ARGS --survey-out ref_st.csv -o ref.csv 2>/dev/null || fail "reference replay"
 total=$(wc -l < "$L")
 headers=$(grep -c '^#' "$L")
 
-# 1. a regular file appended to in 8 chunks, 1 s apart
+# 1. a regular file appended to in 8 chunks, S s apart (idle limit 3 S)
 : > grow.log
-$B replay grow.log $ARGS --survey-out st.csv --follow --follow-idle 3 -o out.csv 2> err.txt &
+$B replay grow.log $ARGS --survey-out st.csv --follow --follow-idle $((3 * S)) -o out.csv 2> err.txt &
 pid=$!
 n=0
 chunk=$(( (total + 7) / 8 ))
@@ -25,12 +28,12 @@ while [ $n -lt $total ]; do
   sed -n "$((n + 1)),$((n + chunk))p" "$L" >> grow.log
   n=$((n + chunk))
   [ $n -gt $total ] && n=$total
-  sleep 1
+  sleep $S
   # every sample appended has its row: header + initial state + one per sample
   want=$(( n - headers + 2 ))
   got=$(wc -l < out.csv)
   echo "appended $n lines: $got rows (want $want), station listing $(cat st.csv 2>/dev/null | wc -l) lines"
-  [ "$got" -eq "$want" ] || fail "after $n lines the output has $got lines, not $want (latency over 1 s?)"
+  [ "$got" -eq "$want" ] || fail "after $n lines the output has $got lines, not $want (latency over $S s?)"
   # the stations listed so far are the complete run's first ones (the last
   # may still be replaced: the second position of an indexed connection)
   if [ -f st.csv ]; then
@@ -50,9 +53,9 @@ cmp out.csv ref.csv || fail "the followed trajectory differs from the complete l
 cmp st.csv ref_st.csv || fail "the followed station listing differs from the complete log's"
 
 # 2. a pipe: rows appear before the writer is done
-( sed -n "1,1000p" "$L"; sleep 2; sed -n "1001,\$p" "$L" ) | $B replay - $ARGS --survey-out pst.csv --follow -o pipe.csv 2>/dev/null &
+( sed -n "1,1000p" "$L"; sleep $((2 * S)); sed -n "1001,\$p" "$L" ) | $B replay - $ARGS --survey-out pst.csv --follow -o pipe.csv 2>/dev/null &
 pid=$!
-sleep 1
+sleep $S
 got=$(wc -l < pipe.csv)
 want=$(( 1000 - headers + 2 ))
 echo "pipe: after the first 1000 lines $got rows (want $want)"
@@ -64,7 +67,7 @@ cmp pipe.csv ref.csv || fail "the piped trajectory differs"
 sed -n "1,500p" "$L" > trunc.log
 $B replay trunc.log $ARGS --survey-out tst.csv --follow -o trunc.csv 2> terr.txt &
 pid=$!
-sleep 1
+sleep $S
 : > trunc.log
 wait $pid
 rc=$?
@@ -76,7 +79,7 @@ grep -q "shrank" terr.txt || fail "truncated log: no reason given"
 sed -n "1,302p" "$L" > sig.log
 $B replay sig.log $ARGS --survey-out sst.csv --follow -o sig.csv 2> serr.txt &
 pid=$!
-sleep 1
+sleep $S
 kill -INT $pid
 wait $pid
 rc=$?
