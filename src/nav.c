@@ -151,13 +151,11 @@ static void bn_nav_realign_block(bn_nav *n)
   for (i = 0; i < 3; ++i)
     for (j = 0; j < BN_EKF_NMAX; ++j) { /* every column: states past n stay 0 */
       bn_real v = BN_R(0.0);
-      if (j >= f->n) {
-        JP[i][j] = v;
-        continue;
+      if (j < f->n) {
+        for (k = 0; k < 3; ++k) v += Ja[i][k] * f->P[BN_EKF_BA + k][j];
+        if (i == 2)
+          for (k = 0; k < 3; ++k) v += Jg[k] * f->P[BN_EKF_BG + k][j];
       }
-      for (k = 0; k < 3; ++k) v += Ja[i][k] * f->P[BN_EKF_BA + k][j];
-      if (i == 2)
-        for (k = 0; k < 3; ++k) v += Jg[k] * f->P[BN_EKF_BG + k][j];
       JP[i][j] = v;
     }
   for (i = 0; i < 3; ++i)
@@ -376,22 +374,21 @@ static bn_status bn_nav_finish_aid(bn_nav *n, bn_status st)
 
 /* The velocity the along-hole and borehole rows are linearised at: the
  * tool moves along its axis, so the true velocity is the estimate's
- * component along the axis (plus the lever arm's, body vl_b); the rest of
- * the estimate is velocity error, and linearising at it would read
- * (error x attitude error) as information. */
-static void bn_nav_axial_velocity(const bn_nav *n, const bn_real a_b[3], const bn_real vl_b[3],
-                                  bn_real v_ref[3])
+ * component along the axis (plus the lever arm's, body vl_b, NULL for
+ * none); the rest of the estimate is velocity error, and linearising at it
+ * would read (error x attitude error) as information.  C: the attitude's
+ * body-to-ENU DCM (the caller's, computed once per aid). */
+static void bn_nav_axial_velocity(const bn_nav *n, const bn_real C[3][3], const bn_real a_b[3],
+                                  const bn_real vl_b[3], bn_real v_ref[3])
 {
-  bn_real q[4], C[3][3], a_l[3], s, na;
-  bn_nav_state_attitude(&n->mech.x, q);
-  bn_q_to_dcm(q, C);
-  bn_m3_mulv((const bn_real(*)[3])C, a_b, a_l);
+  bn_real a_l[3], s, na;
+  bn_m3_mulv(C, a_b, a_l);
   na = bn_v3_dot(a_l, a_l);
   s = na > BN_R(0.0) ? bn_v3_dot(a_l, n->mech.x.v_l) / na : BN_R(0.0);
   bn_v3_scale(a_l, s, v_ref);
   if (vl_b) {
     bn_real vl_l[3];
-    bn_m3_mulv((const bn_real(*)[3])C, vl_b, vl_l);
+    bn_m3_mulv(C, vl_b, vl_l);
     bn_v3_add(v_ref, vl_l, v_ref);
   }
 }
@@ -402,8 +399,10 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
   if (!n || !a_b) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
   {
-    bn_real vr[3];
-    bn_nav_axial_velocity(n, a_b, NULL, vr);
+    bn_real q[4], C[3][3], vr[3];
+    bn_nav_state_attitude(&n->mech.x, q);
+    bn_q_to_dcm(q, C);
+    bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, NULL, vr);
     st = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, a_b, vr, v_mps, sigma_mps, &n->last_axial);
   }
   if (st == BN_OK) n->n_axial++;
@@ -417,11 +416,11 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
   bn_real w[3], q[4], C[3][3], w_ie[3], w_ie_b[3], vl[3];
   if (!n || !x_t_b || !y_t_b) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
+  bn_nav_state_attitude(&n->mech.x, q);
+  bn_q_to_dcm(q, C);
   /* the lever-arm velocity of the sensor: (w_ib - C_l2b w_ie) x r */
   bn_v3_set(vl, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   if (lever_b_m) {
-    bn_nav_state_attitude(&n->mech.x, q);
-    bn_q_to_dcm(q, C);
     bn_earth_rate_l(&n->cfg.mech.earth, n->mech.x.lat_rad, w_ie);
     bn_m3_tmulv((const bn_real(*)[3])C, w_ie, w_ie_b);
     bn_v3_sub(n->w_b_rps, w_ie_b, w);
@@ -430,7 +429,7 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
   {
     bn_real a_b[3], vr[3];
     bn_v3_cross(x_t_b, y_t_b, a_b);
-    bn_nav_axial_velocity(n, a_b, vl, vr);
+    bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, lever_b_m ? vl : NULL, vr);
     st = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, x_t_b, vr, bn_v3_dot(vl, x_t_b),
                                          sigma_mps, &n->last_borehole[0]);
     s2 = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, y_t_b, vr, bn_v3_dot(vl, y_t_b),
