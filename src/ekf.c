@@ -101,6 +101,9 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
   f->hook = NULL;
   f->hook_ctx = NULL;
   f->f_lp[0] = f->f_lp[1] = f->f_lp[2] = BN_R(0.0);
+  bn_v3_set(f->v_lin, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  bn_v3_set(f->v_lin_prev, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  f->v_lin_set = f->v_lin_prev_set = 0;
   f->n_predict = f->n_update = f->n_reject = 0;
   return BN_OK;
 }
@@ -136,9 +139,18 @@ void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E, cons
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j) {
       a->C_dt[i][j] += C[i][j] * s->dt_s;
-      a->Cf_dt[i][j] += C[i][j] * s->dv_b[j];
       a->Cw_dt[i][j] += C[i][j] * s->dtheta_b[j];
     }
+  if (f->n > 15) {
+    /* sum C_ij C_kj dt: the scale block's C diag(C^T f) for any f_F fixed
+     * in l over the interval (bn_ekf.h, "Scale factors") */
+    int k;
+    for (i = 0; i < 3; ++i)
+      for (j = 0; j < 3; ++j) {
+        bn_real cd = C[i][j] * s->dt_s;
+        for (k = i; k < 3; ++k) a->CC_dt[i][j][k] += cd * C[k][j];
+      }
+  }
   for (i = 0; i < 3; ++i) {
     a->w_il_dt[i] += (el.w_ie_l[i] + el.w_el_l[i]) * s->dt_s;
     a->w_c_dt[i] += (BN_R(2.0) * el.w_ie_l[i] + el.w_el_l[i]) * s->dt_s;
@@ -229,6 +241,17 @@ static void bn_set_skew(bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int r, int c, const
   M[r + 2][c + 1] += s * v[0];
 }
 
+void bn_ekf_set_v_lin(bn_ekf *f, const bn_real v_l[3])
+{
+  if (!f) return;
+  if (v_l) {
+    bn_v3_copy(f->v_lin, v_l);
+    f->v_lin_set = 1;
+  } else {
+    f->v_lin_set = 0;
+  }
+}
+
 bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
 {
   const bn_ekf_accum *a = &f->acc;
@@ -251,10 +274,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     for (j = 0; j < 3; ++j) {
       f->F[BN_EKF_VEL + i][BN_EKF_BA + j] = -a->C_dt[i][j];
       f->F[BN_EKF_ATT + i][BN_EKF_BG + j] = a->C_dt[i][j];
-      if (n > 15) {
-        f->F[BN_EKF_VEL + i][BN_EKF_SA + j] = -a->Cf_dt[i][j];
-        f->F[BN_EKF_ATT + i][BN_EKF_SG + j] = a->Cw_dt[i][j];
-      }
+      if (n > 15) f->F[BN_EKF_ATT + i][BN_EKF_SG + j] = a->Cw_dt[i][j];
     }
   }
   {
@@ -276,7 +296,29 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
         d -= (d > BN_R(0.0)) ? thr : -thr;
       fT[i] = (f->f_lp[i] + d) * T;
     }
+    if (f->v_lin_set && f->v_lin_prev_set) {
+      /* the specific force of the rows' velocity (bn_ekf.h): the low-pass
+       * above keeps running, for the epochs without one */
+      bn_real vm[3], wv[3];
+      for (i = 0; i < 3; ++i) vm[i] = BN_R(0.5) * (f->v_lin[i] + f->v_lin_prev[i]);
+      bn_v3_cross(a->w_c_dt, vm, wv);
+      for (i = 0; i < 3; ++i) fT[i] = f->v_lin[i] - f->v_lin_prev[i] + wv[i];
+      fT[2] += el.g_mps2 * T;
+    }
+    bn_v3_copy(f->v_lin_prev, f->v_lin);
+    f->v_lin_prev_set = f->v_lin_set;
+    f->v_lin_set = 0;
     bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, fT, BN_R(1.0));
+    if (n > 15) {
+      /* -C diag(C^T f_F) T from the sums (only k >= i stored: symmetric) */
+      for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j) {
+          bn_real t = BN_R(0.0);
+          for (k = 0; k < 3; ++k)
+            t += ((k >= i) ? a->CC_dt[i][j][k] : a->CC_dt[k][j][i]) * fT[k];
+          f->F[BN_EKF_VEL + i][BN_EKF_SA + j] = -t / T;
+        }
+    }
   }
   bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_VEL, a->w_c_dt, -BN_R(1.0));  /* -[(2we+wel) x] dv */
   bn_set_skew(f->F, BN_EKF_ATT, BN_EKF_ATT, a->w_il_dt, -BN_R(1.0)); /* -[w_il x] phi */
@@ -478,7 +520,9 @@ bn_status bn_ekf_update_zaru(bn_ekf *f, const bn_nav_state *x, const bn_earth *E
   for (i = 0; i < 3; ++i) {
     bn_h_zero(h);
     h[BN_EKF_BG + i] = -BN_R(1.0);
-    if (f->n > 15) h[BN_EKF_SG + i] = -w_mean_b[i];
+    /* the scale error multiplies the true rate, the predicted Earth rate:
+     * the measured mean carries the noise of the innovation itself */
+    if (f->n > 15) h[BN_EKF_SG + i] = -pred[i];
     for (j = 0; j < 3; ++j) {
       bn_real s = BN_R(0.0);
       for (k = 0; k < 3; ++k) s += C[k][i] * Sw[k][j]; /* (C^T [w_ie x])_ij */

@@ -25,6 +25,7 @@ bn_nav_cfg bn_nav_cfg_default(bn_real rate_hz)
   c.vib_bg_step_rps = BN_R(50.0) * BN_DEG / BN_R(3600.0);
   c.zupt_reset_n = 5;
   c.vib_blocks = 2;
+  c.axis_hold_s = BN_R(30.0);
   c.guard = bn_guard_cfg_default(rate_hz);
   c.guard.noise[0] = c.guard.noise[1] = c.guard.noise[2] = c.zupt.sw_rps;
   c.guard.noise[3] = c.guard.noise[4] = c.guard.noise[5] = c.zupt.sf_mps2;
@@ -46,7 +47,8 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
 {
   bn_status st;
   bn_zupt_cfg zc;
-  if (!n || !cfg || !x0 || cfg->predict_n < 1 || !(cfg->zupt_sigma_mps > BN_R(0.0)))
+  if (!n || !cfg || !x0 || cfg->predict_n < 1 || !(cfg->zupt_sigma_mps > BN_R(0.0)) ||
+      !(cfg->axis_hold_s >= BN_R(0.0)))
     return BN_E_ARG;
   bn_zero_bytes(n, sizeof *n); /* padding and workspace defined (bn_math.h) */
   n->cfg = *cfg;
@@ -76,6 +78,7 @@ bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
   n->n_realign = n->n_lost = 0;
   n->lpf = NULL;
   bn_v3_set(n->w_b_rps, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  n->ax_set = n->v_lin_ok = 0; /* ax_b, lever_b_m, v_lin, ax_age_s: zeroed above */
   return BN_OK;
 }
 
@@ -195,6 +198,8 @@ static void bn_nav_realign_block(bn_nav *n)
   if (!lost) n->att_lost = 0;
 }
 
+static void bn_nav_lin_velocity(bn_nav *n);
+
 bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
 {
   int block;
@@ -286,6 +291,7 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   if (n->att_lost) n->flags |= BN_NAV_ATT_LOST;
   n->n_samples++;
   bn_v3_scale(s.dtheta_b, BN_R(1.0) / s.dt_s, n->w_b_rps);
+  if (n->ax_set) n->ax_age_s += s.dt_s;
   if (n->zupt.stationary) {
     n->flags |= BN_NAV_STATIONARY;
     /* ZARU measures the rate at rest: the detector's unfiltered sample, not
@@ -300,6 +306,8 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw_in)
   if (n->cfg.filter && ++n->since_predict >= n->cfg.predict_n) {
     n->since_predict = 0;
     bn_nav_clear_innov(n); /* the last_* records describe this epoch only */
+    bn_nav_lin_velocity(n);
+    bn_ekf_set_v_lin(&n->ekf, n->v_lin_ok ? n->v_lin : NULL);
     st = bn_ekf_predict(&n->ekf, &n->mech.x, E);
     if (st < 0) return st;
     if (n->cfg.zupt_on && n->zupt.stationary) {
@@ -393,6 +401,50 @@ static void bn_nav_axial_velocity(const bn_nav *n, const bn_real C[3][3], const 
   }
 }
 
+/* The sensor's lever-arm velocity relative to the Earth, body axes:
+ * (w_ib - C_l2b w_ie) x r. */
+static void bn_nav_lever_velocity(const bn_nav *n, const bn_real C[3][3], const bn_real r_b[3],
+                                  bn_real vl_b[3])
+{
+  bn_real w_ie[3], w_ie_b[3], w[3];
+  bn_earth_rate_l(&n->cfg.mech.earth, n->mech.x.lat_rad, w_ie);
+  bn_m3_tmulv(C, w_ie, w_ie_b);
+  bn_v3_sub(n->w_b_rps, w_ie_b, w);
+  bn_v3_cross(w, r_b, vl_b);
+}
+
+/* This epoch's rows' velocity n->v_lin (bn_nav.h, "The rows' velocity"),
+ * from the state before the prediction: zero at a ZUPT epoch, else along
+ * the last aid's axis plus the lever arm's velocity; none (v_lin_ok 0)
+ * before the first along-hole or borehole aid, more than axis_hold_s after
+ * the last, or while the attitude is lost. */
+static void bn_nav_lin_velocity(bn_nav *n)
+{
+  if (!n->ax_set || n->ax_age_s > n->cfg.axis_hold_s || n->att_lost) {
+    n->v_lin_ok = 0;
+    return;
+  }
+  if (n->cfg.zupt_on && n->zupt.stationary) {
+    bn_v3_set(n->v_lin, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  } else {
+    bn_real q[4], C[3][3], vl[3];
+    bn_nav_state_attitude(&n->mech.x, q);
+    bn_q_to_dcm(q, C);
+    bn_nav_lever_velocity(n, (const bn_real(*)[3])C, n->lever_b_m, vl);
+    bn_nav_axial_velocity(n, (const bn_real(*)[3])C, n->ax_b, vl, n->v_lin);
+  }
+  n->v_lin_ok = 1;
+}
+
+/* An along-hole or borehole aid gave the axis a_b (and the lever arm). */
+static void bn_nav_axis_seen(bn_nav *n, const bn_real a_b[3], const bn_real lever_b_m[3])
+{
+  bn_v3_copy(n->ax_b, a_b);
+  if (lever_b_m) bn_v3_copy(n->lever_b_m, lever_b_m);
+  n->ax_set = 1;
+  n->ax_age_s = BN_R(0.0);
+}
+
 bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps, bn_real sigma_mps)
 {
   bn_status st;
@@ -402,8 +454,12 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
     bn_real q[4], C[3][3], vr[3];
     bn_nav_state_attitude(&n->mech.x, q);
     bn_q_to_dcm(q, C);
-    bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, NULL, vr);
+    if (n->v_lin_ok)
+      bn_v3_copy(vr, n->v_lin);
+    else
+      bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, NULL, vr);
     st = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, a_b, vr, v_mps, sigma_mps, &n->last_axial);
+    bn_nav_axis_seen(n, a_b, NULL);
   }
   if (st == BN_OK) n->n_axial++;
   return bn_nav_finish_aid(n, st);
@@ -413,27 +469,27 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
                               const bn_real lever_b_m[3], bn_real sigma_mps)
 {
   bn_status st, s2;
-  bn_real w[3], q[4], C[3][3], w_ie[3], w_ie_b[3], vl[3];
+  bn_real q[4], C[3][3], vl[3];
+  static const bn_real zero[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
   if (!n || !x_t_b || !y_t_b) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
   bn_nav_state_attitude(&n->mech.x, q);
   bn_q_to_dcm(q, C);
   /* the lever-arm velocity of the sensor: (w_ib - C_l2b w_ie) x r */
   bn_v3_set(vl, BN_R(0.0), BN_R(0.0), BN_R(0.0));
-  if (lever_b_m) {
-    bn_earth_rate_l(&n->cfg.mech.earth, n->mech.x.lat_rad, w_ie);
-    bn_m3_tmulv((const bn_real(*)[3])C, w_ie, w_ie_b);
-    bn_v3_sub(n->w_b_rps, w_ie_b, w);
-    bn_v3_cross(w, lever_b_m, vl);
-  }
+  if (lever_b_m) bn_nav_lever_velocity(n, (const bn_real(*)[3])C, lever_b_m, vl);
   {
     bn_real a_b[3], vr[3];
     bn_v3_cross(x_t_b, y_t_b, a_b);
-    bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, lever_b_m ? vl : NULL, vr);
+    if (n->v_lin_ok)
+      bn_v3_copy(vr, n->v_lin);
+    else
+      bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, lever_b_m ? vl : NULL, vr);
     st = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, x_t_b, vr, bn_v3_dot(vl, x_t_b),
                                          sigma_mps, &n->last_borehole[0]);
     s2 = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, y_t_b, vr, bn_v3_dot(vl, y_t_b),
                                          sigma_mps, &n->last_borehole[1]);
+    bn_nav_axis_seen(n, a_b, lever_b_m ? lever_b_m : zero);
   }
   bn_nav_count(n, n->last_borehole, 2);
   if (st == BN_OK || s2 == BN_OK) {

@@ -45,7 +45,7 @@ extern "C" {
 #endif
 
 #define BN_CHECKPOINT_MAGIC 0x4B434E42u   /**< "BNCK" read as a little-endian u32 */
-#define BN_CHECKPOINT_VERSION 4u          /**< bump when the format changes (2: bn_nav holds a bn_guard; 3: bn_ekf holds the low-passed f_l; 4: bn_zupt holds the sums of its noise about a line, bn_nav the attitude-loss state) */
+#define BN_CHECKPOINT_VERSION 5u          /**< bump when the format changes (2: bn_nav holds a bn_guard; 3: bn_ekf holds the low-passed f_l; 4: bn_zupt holds the sums of its noise about a line, bn_nav the attitude-loss state; 5: bn_ekf and bn_nav hold the rows' velocity for F) */
 #define BN_CHECKPOINT_HEADER_SIZE 16u     /**< bytes before the payload */
 /** Bytes of a checkpoint block for this build (compile-time constant). */
 #define BN_CHECKPOINT_SIZE (BN_CHECKPOINT_HEADER_SIZE + sizeof(bn_nav) + 4u)

@@ -49,6 +49,34 @@
  * sigma_f) with only its noise-level part removed, and drops what is noise
  * (above 3 sigma a white sample passes 1e-4 of its variance).  f_tau_s = 0:
  * f_F = f_mean (the plain linearisation).
+ * @par The specific force in F from the rows' velocity (bn_ekf_set_v_lin)
+ * When the caller gives, before this prediction and the one before it, the
+ * velocity v_lin (ENU) at which its velocity rows are linearised (the
+ * tool's velocity as the aids define it: zero at a ZUPT, along the tool
+ * axis in a borehole), F takes the specific force that velocity needs:
+ *     f_F T = v_lin(k) - v_lin(k-1) + [w_c_dt x] (v_lin(k) + v_lin(k-1)) / 2
+ *             + (0, 0, g) T,
+ * from dv/dt = f_l - (2 w_ie + w_el) x v + g_l (bn_mech.h), g the normal
+ * gravity.  Why: a heading error phi_U rotates the whole solution about the
+ * vertical, attitude and velocity together (dv = phi_U x v), and no row
+ * sees it; the linearised filter keeps that direction unobservable only if
+ * F moves it from one epoch to the next exactly as the rows define it
+ * there, which needs F's velocity change to be the rows' (the rule of the
+ * observability-constrained EKF: Huang, Mourikis and Roumeliotis, IJRR
+ * 29(5), 2010; Hesch et al., IEEE T-RO 30(1), 2014).  Any other f_F, the
+ * measured one with its noise or the low-pass with its lag, leaves
+ * phi_U x (v_lin - integral of f_F) for the rows to read as heading
+ * information.  Without a v_lin at both ends, the low-pass above.
+ * @par Scale factors (21 states) from the same f_F
+ * The accelerometer scale-factor block of F is -C diag(C^T f_F) T, summed
+ * per sample as sum_k f_F,k sum(C_ij C_kj dt), not -C diag(dv_b) of the
+ * measured increments: those carry the white noise the scale error is
+ * then regressed on.  At rest a cross-axial accelerometer sees only its
+ * bias and noise, E[n dv] = E[n^2] > 0, and every ZUPT moved its scale
+ * estimate the same way (measured: +0.04 ppm/s, 1600 ppm after a 12 h
+ * well against a drawn 13 ppm; docs/accuracy.md).  Likewise the ZARU's
+ * scale-factor column is the Earth rate it predicts, not the measured
+ * mean rate (bn_ekf_update_zaru).
  * @par Updates
  * Sequential scalar updates (no matrix inverse), each in Joseph form
  * P = (I - K h) P (I - K h)^T + K R K^T (computed in O(n^2) for a row h),
@@ -130,7 +158,8 @@ typedef struct {
   bn_real T_s;          /**< sum of dt (s) */
   bn_real f_l_dt[3];    /**< sum of C dv (m/s): T times the mean f_l */
   bn_real C_dt[3][3];   /**< sum of C dt (s) */
-  bn_real Cf_dt[3][3];  /**< sum of C diag(dv) (m/s): for scale factors */
+  bn_real CC_dt[3][3][3]; /**< sum of C_ij C_kj dt (s), [i][j][k] with k >= i, 21 states
+                               only: the scale-factor block of F from f_F (file comment) */
   bn_real Cw_dt[3][3];  /**< sum of C diag(dtheta) (rad) */
   bn_real w_il_dt[3];   /**< sum of w_il dt (rad) */
   bn_real w_c_dt[3];    /**< sum of (2 w_ie + w_el) dt (rad) */
@@ -172,6 +201,10 @@ typedef struct bn_ekf_s {
   bn_ekf_hook_fn hook;                  /**< NULL, or the prediction observer */
   void *hook_ctx;                       /**< its context */
   bn_real f_lp[3];                      /**< low-passed f_l for F (m/s^2, ENU) */
+  bn_real v_lin[3];                     /**< the rows' velocity for the next prediction
+                                             (m/s, ENU; bn_ekf_set_v_lin) */
+  bn_real v_lin_prev[3];                /**< and the one of the last prediction */
+  uint8_t v_lin_set, v_lin_prev_set;    /**< 1: the value above was given */
   uint32_t n_predict, n_update, n_reject;
 } bn_ekf;
 
@@ -210,6 +243,15 @@ void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E,
  *         check bn_ekf_health()).
  */
 bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E);
+
+/**
+ * The velocity (ENU, m/s) at which the velocity rows of the coming epoch
+ * are linearised, for F's specific force (file comment, "The specific
+ * force in F from the rows' velocity").  Call it before bn_ekf_predict();
+ * the prediction uses it and forgets it.  NULL: none this epoch (F then
+ * uses the low-pass, now and at the next prediction).
+ */
+void bn_ekf_set_v_lin(bn_ekf *f, const bn_real v_l[3]);
 
 /**
  * Adapt the next prediction's noise to the measured sensor noise: white

@@ -81,6 +81,9 @@ typedef struct {
                                   (Y gyro 0 -> 70 deg/h) */
   uint8_t zupt_reset_n;    /**< ZUPT epochs rejected in a row at a detected stop before the
                                 velocity covariance is opened to take them (default 5; 0 never) */
+  bn_real axis_hold_s;     /**< how long after the last along-hole or borehole aid the tool is
+                                still taken to move along its axis, for the rows' velocity and
+                                F (default 30 s; 0: not at all; see "The rows' velocity") */
 } bn_nav_cfg;
 
 /** Solution flags (bit field). */
@@ -128,6 +131,13 @@ typedef struct {
   bn_real ra_T;            /**< their length (s) */
   uint32_t n_realign;      /**< re-alignments (BN_NAV_REALIGNED) */
   uint32_t n_lost;         /**< attitude losses (att_lost 0 -> 1) */
+  bn_real ax_b[3];         /**< tool axis of the last along-hole or borehole aid (body, unit) */
+  bn_real lever_b_m[3];    /**< the last borehole aid's lever arm (body, m; zero: none) */
+  bn_real ax_age_s;        /**< time since that aid (s) */
+  uint8_t ax_set;          /**< 1 once such an aid has given the axis */
+  uint8_t v_lin_ok;        /**< 1: v_lin holds this epoch's rows' velocity */
+  bn_real v_lin[3];        /**< the velocity this epoch's velocity rows are linearised at
+                                (ENU, m/s; "The rows' velocity") */
   /** optional vibration low-pass (thesis sec. 2.5.4), caller-owned, NULL by
    *  default: applied after the detector, which must see the unfiltered
    *  signal, and before the mechanization; set it after bn_nav_init */
@@ -165,20 +175,26 @@ bn_status bn_nav_step(bn_nav *n, const bn_sample *raw);
 bn_status bn_nav_aid_height(bn_nav *n, double h_m, bn_real sigma_m);
 
 /*
- * The along-hole and borehole rows are linearised at the velocity the hole
- * allows, not at the estimate's: the true velocity is along the tool axis
- * (plus the lever arm's w x r), so both take v_ref = (a . v_est) a (a the
- * estimated axis in l) plus C (w x r) as the v of their attitude term
- * -u^T [v x] phi (bn_ekf_update_body_velocity_ref).  Linearising at v_est,
- * which is v + dv, adds (dv x u) . phi to the row: a product of two errors
- * taken for first-order information, and a velocity error across the axis
- * then acts as a heading reference that does not exist (the rows cannot
- * see a heading error, which turns the velocity and the tool axis
- * together).  The same rule as the observability-constrained EKF's (Huang,
- * Mourikis and Roumeliotis 2010; Hesch et al. 2014): linearise so that an
- * unobservable direction stays unobservable.  Measured on the 300 m
- * single-position well (docs/accuracy.md, "Azimuth"): station azimuth NEES
- * 33 -> 3.8 (seed 2), with the position 1-sigma growing to match.
+ * The rows' velocity.  The along-hole and borehole rows are linearised at
+ * the velocity the hole allows, not at the estimate's: the true velocity is
+ * along the tool axis (plus the lever arm's w x r), so both take
+ * v_lin = (a . v_est) a (a the estimated axis in l) plus C (w x r) as the v
+ * of their attitude term -u^T [v x] phi (bn_ekf_update_body_velocity_ref);
+ * at a ZUPT epoch v_lin = 0, the ZUPT's own.  Linearising at v_est, which
+ * is v + dv, adds (dv x u) . phi to the row: a product of two errors taken
+ * for first-order information, and a velocity error across the axis then
+ * acts as a heading reference that does not exist (the rows cannot see a
+ * heading error, which turns the velocity and the tool axis together).
+ * The same v_lin, computed at each prediction from the state before it,
+ * goes to F (bn_ekf_set_v_lin; bn_ekf.h, "The specific force in F from
+ * the rows' velocity"), so that F carries the heading's unobservable
+ * direction from epoch to epoch as the rows define it: the rule of the
+ * observability-constrained EKF (Huang, Mourikis and Roumeliotis 2010;
+ * Hesch et al. 2014).  This holds from the first along-hole or borehole
+ * aid until cfg.axis_hold_s after the last one; otherwise (no such aid,
+ * or the tool moving without one) F takes its low-pass and the rows their
+ * own epoch's axial velocity.  Measured on the 300 m single-position well
+ * (docs/accuracy.md, "Azimuth").
  */
 
 /**

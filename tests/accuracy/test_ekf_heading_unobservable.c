@@ -29,6 +29,12 @@
  *    the tool axis together: the bound is the same, and the filter falls
  *    below it (3.9 deg; the plain F, exact samples, holds it): the
  *    single-position stations' optimism in miniature (docs/accuracy.md).
+ * 5. Case 4 with the rows' velocity given to F (bn_ekf_set_v_lin: zero at
+ *    the ZUPT epochs, the nominal velocity after): F's specific force is
+ *    then the one that velocity needs, the heading's unobservable direction
+ *    is carried as the rows define it, and the filter must hold the bound,
+ *    with and without the accelerometer noise (asserted, the tolerance of
+ *    1 and 2).
  */
 #include <math.h>
 #include <stdio.h>
@@ -54,7 +60,7 @@ static double gauss(void)
 }
 
 /* mode 0: exact samples; 1: accelerometer noise; f_tau: bn_ekf_cfg.f_tau_s;
- * moving: case 4 above */
+ * moving: case 4 above, 2: case 5 (the rows' velocity given to F) */
 static double sigma_psi_after(int mode, double f_tau, int moving, double zupt_sigma,
                               double *combo_limit_deg)
 {
@@ -104,6 +110,13 @@ static double sigma_psi_after(int mode, double f_tau, int moving, double zupt_si
       s.dv_b[1] = (bn_real)(a * dt + (mode ? vrw * sqrt(dt) * gauss() : 0.0));
       s.dv_b[2] = (bn_real)(g * dt);
       bn_ekf_accumulate(&f, &x, E, &s);
+      if (moving == 2) {
+        /* this epoch's rows' velocity: the ZUPT's zero, then the nominal */
+        bn_real vl[3];
+        vl[0] = vl[2] = BN_R(0.0);
+        vl[1] = (k * dt < 100.0) ? BN_R(0.0) : (bn_real)(vn + a * dt);
+        bn_ekf_set_v_lin(&f, vl);
+      }
       (void)bn_ekf_predict(&f, &x, E);
       vn += a * dt;
       v[1] = (bn_real)vn;
@@ -157,5 +170,14 @@ int main(void)
          "%.3f deg\n", lim, sigma_psi_after(0, tau, 1, 0.01, &lim),
          sigma_psi_after(1, tau, 1, 0.01, &lim), sigma_psi_after(0, 0.0, 1, 0.01, &lim),
          sigma_psi_after(1, 0.0, 1, 0.01, &lim));
+  /* case 5: the same motion with the rows' velocity given to F */
+  {
+    double ve = sigma_psi_after(0, tau, 2, 0.01, &lim), vn = sigma_psi_after(1, tau, 2, 0.01, &lim);
+    printf("info moving, the rows' velocity in F: exact %.3f deg, noisy %.3f deg\n", ve, vn);
+    check_true("moving, v_lin in F, exact: sigma_psi >= 0.995 x bound", ve >= 0.995 * lim);
+    check_near("moving, v_lin in F, exact: sigma_psi (deg)", ve, lim * 1.0025, 0.0, 0.0075);
+    check_true("moving, v_lin in F, noisy: sigma_psi >= 0.995 x bound", vn >= 0.995 * lim);
+    check_near("moving, v_lin in F, noisy: sigma_psi (deg)", vn, lim * 1.0025, 0.0, 0.0075);
+  }
   return check_failures();
 }

@@ -39,10 +39,11 @@ add_test(NAME cli.replay.survey_noise_well
 set_tests_properties(cli.replay.survey_noise_well PROPERTIES LABELS cli TIMEOUT 300)
 
 # Two-position indexing at every station (data/sim/twopos.scn, 300 m, seed 1;
-# about 10 s). Measured: azimuth rms 0.77 deg over the 10 inclined stations,
-# mean (error/sigma)^2 3.3, horizontal error at TD 0.54 m (before the rows
+# about 10 s). Measured: azimuth rms 0.78 deg over the 10 inclined stations,
+# mean (error/sigma)^2 3.3, horizontal error at TD 0.56 m (before the rows
 # were linearised at the along-axis velocity, bn_nav.h: 0.69 deg, 2.7,
-# 0.49 m; seeds 1-4 average the same, docs/accuracy.md). Bounds: rms
+# 0.49 m; F's specific force from the rows' velocity changed them by under
+# 3 %; seeds 1-4 average the same, docs/accuracy.md). Bounds: rms
 # 1.2 deg (1.5x; a fifth of the single-position limit, so a two-position
 # station that stopped separating the biases from the Earth rate fails),
 # NEES 8 (the remaining optimism, docs/drilling.md), 1 m at TD.
@@ -51,21 +52,31 @@ bn_az_test(two_position twopos.scn 1 10 rates ${bn_az_site}
 
 # Single-position stations on the same well (data/sim/single.scn, seed 2:
 # gyro biases -0.88, -2.07, -0.80 deg/h, a 2-sigma east bias at the start's
-# heading). Measured: azimuth rms 7.45 deg, mean (error/sigma)^2 3.8, position
-# NEES 3.8: the physical limit holds, no station removes the east bias
+# heading). Measured: azimuth rms 8.83 deg, mean (error/sigma)^2 2.8, position
+# NEES 4.3: the physical limit holds, no station removes the east bias
 # (e_b . b / (We cos lat) is 10 deg for this draw at the start), and the
-# filter's sigma (4.0 deg mean) nearly says so. Before the along-hole and
-# borehole rows were linearised at the velocity along the tool axis
-# (bn_nav.h) the NEES were 33 and 29 (sigma 1.8 deg against 9.3 deg rms).
-# Bounds: rms at least 5 deg (half the draw's limit: a filter beating it
-# would be using information that is not there), at most 25 deg; both NEES
-# at most 8 (2x the measured; the old rows fail it 4x over).
+# filter's sigma (5.2 deg, flat along the well) says so. Before F took its
+# specific force from the rows' velocity (bn_ekf.h) the NEES were 3.8 and
+# 3.8 (sigma 4.0 deg, falling along the well); before the rows'
+# linearisation at the along-axis velocity (bn_nav.h) 33 and 29. Bounds:
+# rms at least 5 deg (half the draw's limit: a filter beating it would be
+# using information that is not there), at most 25 deg; azimuth NEES at
+# most 6 and position NEES at most 8 (about 2x the measured).
 bn_az_test(single_position single.scn 2 10 rates ${bn_az_site}
-           "azi_rms_min=5;azi_rms_max=25;azi_nees_max=8;pos_nees_max=8;min_stations=11" accuracy 300)
+           "azi_rms_min=5;azi_rms_max=25;azi_nees_max=6;pos_nees_max=8;min_stations=11" accuracy 300)
+
+# The same on seed 3, the draw where the old F's heading information showed
+# most (station azimuth NEES 9.9, position 12.9, azimuth rms 11.2 deg).
+# Measured: azimuth rms 5.12 deg, NEES 0.91, position NEES 1.09. Bounds:
+# both NEES at most 3 (about 3x the measured, a third of the old F's),
+# rms at most 15 deg.
+bn_az_test(single_position_3 single.scn 3 10 rates ${bn_az_site}
+           "azi_rms_max=15;azi_nees_max=3;pos_nees_max=3;min_stations=11" accuracy 300)
 
 # Rotary drilling at 60 rpm, single-position stations (data/sim/rotary_well.scn,
 # 100 Hz log, seed 1; about a minute, 100 MB of log, removed after). Measured:
-# azimuth rms 0.34 deg, mean (error/sigma)^2 1.8, 0.44 m at TD. Bounds:
+# azimuth rms 0.38 deg, mean (error/sigma)^2 0.91, 0.52 m at TD (before F
+# took the rows' velocity: 0.34 deg, 1.8, 0.44 m). Bounds:
 # rms 0.8 deg (1.5x; an eighth of the single-position limit), NEES 11 (2x),
 # 1.2 m at TD (1.6x).
 bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
@@ -75,9 +86,10 @@ bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
 # The industry anchor: a well of ISCWSA #2's profile at 28 deg N
 # (data/sim/iscwsa2.scn, two-position stations, 31 h at 10 Hz, seed 7;
 # a few minutes). Standard MWD (ISCWSA MWD model) gives a 1-sigma ellipse
-# of 8.5 x 2.8 m at TD. Measured: filter ellipse 2.00 x 1.79 m, actual
-# horizontal error 4.07 m, azimuth rms 0.25 deg over 113 inclined stations
-# (seeds 1-5 and 7: docs/accuracy.md; the 8.5 m bound is per seed).
+# of 8.5 x 2.8 m at TD. Measured: filter ellipse 2.46 x 1.80 m, actual
+# horizontal error 0.63 m, azimuth rms 0.17 deg over 113 inclined stations
+# (seeds 1-5 and 7: docs/accuracy.md, rms 3.6 m, mean NEES 2.3; the 8.5 m
+# bound is per seed).
 # Bounds: the ellipse's semi-major axis below MWD's semi-minor (2.8 m: the
 # filter's own 1-sigma beats MWD in every direction), the actual error
 # below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x).
