@@ -244,7 +244,7 @@ static void bn_set_skew(bn_real M[BN_EKF_NMAX][BN_EKF_NMAX], int r, int c, const
 void bn_ekf_set_v_lin(bn_ekf *f, const bn_real v_l[3])
 {
   if (!f) return;
-  if (v_l) {
+  if (v_l && bn_isfinite(v_l[0]) && bn_isfinite(v_l[1]) && bn_isfinite(v_l[2])) {
     bn_v3_copy(f->v_lin, v_l);
     f->v_lin_set = 1;
   } else {

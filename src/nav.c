@@ -432,6 +432,10 @@ static void bn_nav_lin_velocity(bn_nav *n)
     bn_q_to_dcm(q, C);
     bn_nav_lever_velocity(n, (const bn_real(*)[3])C, n->lever_b_m, vl);
     bn_nav_axial_velocity(n, (const bn_real(*)[3])C, n->ax_b, vl, n->v_lin);
+    if (!bn_isfinite(n->v_lin[0]) || !bn_isfinite(n->v_lin[1]) || !bn_isfinite(n->v_lin[2])) {
+      n->v_lin_ok = 0; /* a diverged velocity: F keeps its low-pass */
+      return;
+    }
   }
   n->v_lin_ok = 1;
 }
@@ -459,7 +463,7 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
     else
       bn_nav_axial_velocity(n, (const bn_real(*)[3])C, a_b, NULL, vr);
     st = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, a_b, vr, v_mps, sigma_mps, &n->last_axial);
-    bn_nav_axis_seen(n, a_b, NULL);
+    if (st == BN_OK) bn_nav_axis_seen(n, a_b, NULL);
   }
   if (st == BN_OK) n->n_axial++;
   return bn_nav_finish_aid(n, st);
@@ -473,6 +477,14 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
   static const bn_real zero[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
   if (!n || !x_t_b || !y_t_b) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
+  if (lever_b_m) {
+    /* kept for the rows' velocity of the epochs after (bn_nav.h): refused
+     * beyond a tool's radius rather than carried into F */
+    if (!bn_isfinite(lever_b_m[0]) || !bn_isfinite(lever_b_m[1]) || !bn_isfinite(lever_b_m[2]))
+      return BN_E_NANINF;
+    if (!(bn_v3_dot(lever_b_m, lever_b_m) <= BN_NAV_LEVER_MAX_M * BN_NAV_LEVER_MAX_M))
+      return BN_E_RANGE;
+  }
   bn_nav_state_attitude(&n->mech.x, q);
   bn_q_to_dcm(q, C);
   /* the lever-arm velocity of the sensor: (w_ib - C_l2b w_ie) x r */
@@ -489,7 +501,7 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
                                          sigma_mps, &n->last_borehole[0]);
     s2 = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, y_t_b, vr, bn_v3_dot(vl, y_t_b),
                                          sigma_mps, &n->last_borehole[1]);
-    bn_nav_axis_seen(n, a_b, lever_b_m ? lever_b_m : zero);
+    if (st == BN_OK || s2 == BN_OK) bn_nav_axis_seen(n, a_b, lever_b_m ? lever_b_m : zero);
   }
   bn_nav_count(n, n->last_borehole, 2);
   if (st == BN_OK || s2 == BN_OK) {

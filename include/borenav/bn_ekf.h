@@ -248,8 +248,9 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E);
  * The velocity (ENU, m/s) at which the velocity rows of the coming epoch
  * are linearised, for F's specific force (file comment, "The specific
  * force in F from the rows' velocity").  Call it before bn_ekf_predict();
- * the prediction uses it and forgets it.  NULL: none this epoch (F then
- * uses the low-pass, now and at the next prediction).
+ * the prediction uses it and forgets it.  NULL (or a value that is not
+ * finite): none this epoch (F then uses the low-pass, now and at the next
+ * prediction).
  */
 void bn_ekf_set_v_lin(bn_ekf *f, const bn_real v_l[3]);
 

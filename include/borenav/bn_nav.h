@@ -215,10 +215,21 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
  * lever-arm term w x r only (r_b: the sensor's offset from the spin axis,
  * body axes, m; w the compensated rate relative to the Earth).  Two gated
  * updates along the tool frame's x_t and y_t (body unit vectors) with the
- * given sigma (vibration, hole enlargement), then feedback.
+ * given sigma (vibration, hole enlargement), then feedback.  The axis and
+ * lever arm of an accepted update are kept for the rows' velocity of the
+ * following epochs ("The rows' velocity").
+ * @return BN_OK, BN_REJECTED (gated); BN_E_ARG (NULL), BN_E_STATE (no
+ *         filter), BN_E_NANINF / BN_E_RANGE for a lever arm that is not
+ *         finite or longer than BN_NAV_LEVER_MAX_M (nothing changed), or
+ *         the rows' own errors.
  */
 bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y_t_b[3],
                               const bn_real lever_b_m[3], bn_real sigma_mps);
+
+/** Largest lever arm bn_nav_aid_borehole() takes (m): a sensor further
+ *  off the spin axis is not in a borehole tool (the CLI's --lever-arm
+ *  range). */
+#define BN_NAV_LEVER_MAX_M BN_R(1.0)
 
 /** Force the stationary decision from a schedule (BN_ZUPT_AUTO to release). */
 void bn_nav_force_stationary(bn_nav *n, uint8_t mode);

@@ -177,10 +177,54 @@ static void test_axial_no_attitude_info(void)
   }
 }
 
+/* A lever arm that is not finite or longer than BN_NAV_LEVER_MAX_M is
+ * refused and leaves nothing behind: the rows' velocity of the following
+ * epochs (bn_nav.h) takes the lever of an accepted update only (the fuzz
+ * reproducer regress_borehole_lever_huge: a -1e300 m lever carried into F
+ * made P infinite at the next prediction). */
+static void test_borehole_bad_lever(void)
+{
+  bn_nav nav;
+  bn_nav_cfg cfg = bn_nav_cfg_default(BN_R(100.0));
+  bn_nav_state x0;
+  bn_real v0[3] = {0, 0, 0}, x_t[3] = {1, 0, 0}, y_t[3] = {0, 1, 0};
+  bn_real far[3] = {BN_R(1.5), BN_R(0.0), BN_R(0.0)}, ok_l[3] = {BN_R(0.02), BN_R(0.0), BN_R(0.0)};
+  bn_real bad[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  bn_nav_solution sol;
+  bn_sample s;
+  int k, i, finite = 1;
+  bad[1] = (bn_real)HUGE_VAL; /* +inf */
+  bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
+  bn_nav_init(&nav, &cfg, &x0);
+  check_true("borehole: lever beyond 1 m refused (BN_E_RANGE)",
+             bn_nav_aid_borehole(&nav, x_t, y_t, far, BN_R(0.01)) == BN_E_RANGE);
+  check_true("borehole: infinite lever refused (BN_E_NANINF)",
+             bn_nav_aid_borehole(&nav, x_t, y_t, bad, BN_R(0.01)) == BN_E_NANINF);
+  check_true("borehole: nothing kept from the refused calls", nav.ax_set == 0 && nav.n_borehole == 0);
+  check_true("borehole: a valid lever accepted",
+             bn_nav_aid_borehole(&nav, x_t, y_t, ok_l, BN_R(0.01)) == BN_OK && nav.ax_set == 1);
+  /* a level tool at rest, 2 s of steps with the aid each epoch */
+  s.dt_s = BN_R(0.01);
+  for (i = 0; i < 3; ++i) s.dtheta_b[i] = s.dv_b[i] = BN_R(0.0);
+  s.dv_b[2] = bn_earth_gravity(bn_earth_wgs84(), (bn_real)lat0, (bn_real)h0) * BN_R(0.01);
+  for (k = 0; k < 200; ++k) {
+    if (bn_nav_step(&nav, &s) != BN_OK) finite = 0;
+    if (nav.since_predict == 0) (void)bn_nav_aid_borehole(&nav, x_t, y_t, far, BN_R(0.01));
+  }
+  bn_nav_get_solution(&nav, &sol);
+  for (i = 0; i < 3; ++i)
+    if (!(sol.sigma_pos_m[i] >= BN_R(0.0) && isfinite((double)sol.sigma_pos_m[i]) &&
+          isfinite((double)sol.sigma_att_rad[i])))
+      finite = 0;
+  check_true("borehole: the steps after refused levers stay finite", finite);
+}
+
 int main(void)
 {
   test_row();
   test_inclined_hole();
   test_axial_no_attitude_info();
+  test_borehole_bad_lever();
   return check_failures();
 }
