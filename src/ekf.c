@@ -310,14 +310,23 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     f->v_lin_set = 0;
     bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, fT, BN_R(1.0));
     if (n > 15) {
-      /* -C diag(C^T f_F) T from the sums (only k >= i stored: symmetric) */
-      for (i = 0; i < 3; ++i)
-        for (j = 0; j < 3; ++j) {
+      /* -C diag(C^T f_F) T from the sums (only k >= i stored: symmetric);
+       * no column for a body axis whose (C^T f_F) T is within BN_EKF_F_K
+       * sigma of the attitude error's g phi T (bn_ekf.h, "Scale factors") */
+      const bn_real thr_sa = BN_EKF_F_K * el.g_mps2 * T * T *
+                             bn_sqrt(f->P[BN_EKF_ATT][BN_EKF_ATT] +
+                                     f->P[BN_EKF_ATT + 1][BN_EKF_ATT + 1]);
+      for (j = 0; j < 3; ++j) {
+        bn_real fb = BN_R(0.0); /* (sum C dt)^T (f_F T): the axis's f T^2 */
+        for (k = 0; k < 3; ++k) fb += a->C_dt[k][j] * fT[k];
+        for (i = 0; i < 3; ++i) {
           bn_real t = BN_R(0.0);
-          for (k = 0; k < 3; ++k)
-            t += ((k >= i) ? a->CC_dt[i][j][k] : a->CC_dt[k][j][i]) * fT[k];
+          if (bn_fabs(fb) > thr_sa)
+            for (k = 0; k < 3; ++k)
+              t += ((k >= i) ? a->CC_dt[i][j][k] : a->CC_dt[k][j][i]) * fT[k];
           f->F[BN_EKF_VEL + i][BN_EKF_SA + j] = -t / T;
         }
+      }
     }
   }
   bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_VEL, a->w_c_dt, -BN_R(1.0));  /* -[(2we+wel) x] dv */
@@ -612,10 +621,44 @@ bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3], const b
   return st;
 }
 
+/* The reset of the accelerometer errors under the attitude correction
+ * C1 = exp([phi x]) C0 (bn_ekf.h, "The attitude correction and the
+ * accelerometer errors"): P <- G P G^T with G the identity but the bias
+ * rows, db_a <- T db_a + (T - I) diag(f_b) ds_a, T = C1^T C0, f_b the body
+ * specific force (the scale term only with 21 states). */
+static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3])
+{
+  const int n = f->n, sc = n > 15;
+  bn_real B[3][3], t[3];
+  int i, j, k;
+  for (i = 0; i < 3; ++i)
+    for (k = 0; k < 3; ++k) B[i][k] = (T[i][k] - (i == k ? BN_R(1.0) : BN_R(0.0))) * f_b[k];
+  for (j = 0; j < n; ++j) { /* rows: G P */
+    for (i = 0; i < 3; ++i) {
+      t[i] = BN_R(0.0);
+      for (k = 0; k < 3; ++k) {
+        t[i] += T[i][k] * f->P[BN_EKF_BA + k][j];
+        if (sc) t[i] += B[i][k] * f->P[BN_EKF_SA + k][j];
+      }
+    }
+    for (i = 0; i < 3; ++i) f->P[BN_EKF_BA + i][j] = t[i];
+  }
+  for (j = 0; j < n; ++j) { /* columns: (G P) G^T */
+    for (i = 0; i < 3; ++i) {
+      t[i] = BN_R(0.0);
+      for (k = 0; k < 3; ++k) {
+        t[i] += f->P[j][BN_EKF_BA + k] * T[i][k];
+        if (sc) t[i] += f->P[j][BN_EKF_SA + k] * B[i][k];
+      }
+    }
+    for (i = 0; i < 3; ++i) f->P[j][BN_EKF_BA + i] = t[i];
+  }
+}
+
 void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
 {
-  bn_real M, N, dq[4], rv[3];
-  int i;
+  bn_real M, N, dq[4], rv[3], C0[3][3], C1[3][3], T[3][3], f_b[3];
+  int i, j, k;
   bn_earth_radii(E, x->lat_rad, &M, &N);
   bn_nav_state_add_position(x, -f->x[BN_EKF_POS + 1] / (M + x->h_m),
                             -f->x[BN_EKF_POS + 0] / ((N + x->h_m) * bn_cos(x->lat_rad)),
@@ -623,9 +666,18 @@ void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
   for (i = 0; i < 3; ++i) x->v_l[i] -= f->x[BN_EKF_VEL + i];
   bn_nav_state_fold(x);
   for (i = 0; i < 3; ++i) rv[i] = f->x[BN_EKF_ATT + i];
+  bn_att_dcm(x, C0);
   bn_q_from_rotvec(rv, dq);
   bn_q_mul(dq, x->q_b2l, x->q_b2l); /* C = exp([phi x]) C_est */
   (void)bn_q_normalize(x->q_b2l);
+  bn_att_dcm(x, C1);
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      T[i][j] = BN_R(0.0);
+      for (k = 0; k < 3; ++k) T[i][j] += C1[k][i] * C0[k][j]; /* C1^T C0 */
+    }
+  bn_m3_tmulv((const bn_real(*)[3])C0, f->f_lp, f_b); /* F's low-passed f_l, in body axes */
+  bn_reset_accel(f, (const bn_real(*)[3])T, f_b);
   for (i = 0; i < 3; ++i) {
     f->b_a_mps2[i] -= f->x[BN_EKF_BA + i];
     f->b_g_rps[i] -= f->x[BN_EKF_BG + i];

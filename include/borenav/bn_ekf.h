@@ -76,7 +76,43 @@
  * estimate the same way (measured: +0.04 ppm/s, 1600 ppm after a 12 h
  * well against a drawn 13 ppm; docs/accuracy.md).  Likewise the ZARU's
  * scale-factor column is the Earth rate it predicts, not the measured
- * mean rate (bn_ekf_update_zaru).
+ * mean rate (bn_ekf_update_zaru).  A body axis whose f_F component is
+ * within BN_EKF_F_K sigma of g phi (phi the tilt sigma) gets no scale
+ * column: C^T f_F is taken at the estimated attitude, so there its value is
+ * the attitude error itself, which also drives the velocity innovation,
+ * and the scale estimate was regressed on it (a vertical tool's cross-axial
+ * scale estimates, which nothing observes, went to -500 ppm in 9 h with
+ * only the gyros' white noise; docs/accuracy.md).  Below the threshold the
+ * scale's effect, f s, is under 3 g phi s: 1e-6 m/s^2 for 0.02 deg and
+ * 1000 ppm.
+ * @par The attitude correction and the accelerometer errors (bn_ekf_feedback)
+ * The feedback turns the attitude, C1 = exp([phi x]) C0, and with it the
+ * body axes in which the accelerometer errors are carried; their part of P
+ * is turned to follow, P <- G P G^T with G the identity but the bias rows:
+ *     db_a <- T db_a + (T - I) diag(f_b) ds_a,   T = C1^T C0,
+ * f_b = C0^T f_lp the body specific force (the scale term with 21 states).
+ * Then C1 (db_a + diag(f_b) ds_a) = C0 (db_a + diag(f_b) ds_a): every
+ * variance and correlation of the accelerometer errors' l-frame effect is
+ * the same before and after.  Why: the rows learn those errors only
+ * through the velocity, as that l-frame vector (at rest the ZUPT sees
+ * [f x] phi - C (db_a + diag(f_b) ds_a): g times the tilt plus the errors,
+ * not the split).  The linearised reset (G = I: "db_a does not change when
+ * C does") keeps the knowledge in the old body axes; after an azimuth
+ * correction dpsi the rows evaluate it at C1, and a fraction dpsi of the
+ * errors' uncertainty seems to have turned out of the ambiguity:
+ * information that is not there (a second-order term, dpsi x db_a, that
+ * the linear reset drops; it adds up because the ambiguity is never
+ * resolved).  With single-position stations the azimuth estimate wanders
+ * by degrees (its sigma is 5-6 deg), and that false information moved the
+ * horizontal bias estimate steadily: at rest, level, with only the gyros'
+ * white noise, the east accelerometer bias estimate went to -850 ug
+ * (3 sigma) in 2.2 h and the tilt about north followed (0.045 deg; 0.013
+ * deg/h).  The bias rows alone turned (db_a <- T db_a) broke the vertical
+ * tool's own ambiguity, b_z + g s_z, instead: the axial bias and scale
+ * estimates then drifted apart at 4 ug per 1000 s (docs/accuracy.md).  G is
+ * the identity to first order: a filter whose corrections are small is
+ * unchanged.  The gyro biases are not turned: the ZARU measures them in
+ * body axes (tried: no change to the drift).
  * @par Updates
  * Sequential scalar updates (no matrix inverse), each in Joseph form
  * P = (I - K h) P (I - K h)^T + K R K^T (computed in O(n^2) for a row h),
@@ -342,7 +378,9 @@ bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],
  * Move the estimated errors into the navigation state and the sensor
  * compensation, then reset x to zero: position -= dr (through M, N), v -= dv,
  * q_b2l = exp(phi) * q_b2l (after folding the mechanization's residual),
- * b_est -= db, s_est -= ds.
+ * b_est -= db, s_est -= ds; and turn the accelerometer errors' part of P
+ * with the attitude ("The attitude correction and the accelerometer
+ * errors" above).
  */
 void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E);
 

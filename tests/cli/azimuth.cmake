@@ -73,6 +73,28 @@ bn_az_test(single_position single.scn 2 10 rates ${bn_az_site}
 bn_az_test(single_position_3 single.scn 3 10 rates ${bn_az_site}
            "azi_rms_max=15;azi_nees_max=3;pos_nees_max=3;min_stations=11" accuracy 300)
 
+# The single-position tilt drift's minimal case (docs/accuracy.md, "Azimuth";
+# bn_ekf.h, "The attitude correction and the accelerometer errors"): the
+# same well simulated with every error term off but the gyros' white noise
+# (tests/cli/imu/gyro_white.imu), replayed with the LN-200 filter of
+# --survey-noise (5-6 deg azimuth prior), seed 3. Oracle: the simulator's
+# truth, which has no accelerometer error, so the station inclination error
+# is the filter's own and must stay flat along the well. Measured (double
+# and float): the error moves 0.0017 deg from the first inclined station to
+# TD, mean (error/sigma)^2 0.044 (0.041 float); before the accelerometer
+# errors' covariance followed the attitude corrections 0.0200 deg and 1.19
+# (it grew steadily, 0.013 deg/h, a tilt about north as the azimuth
+# estimate wandered). Bounds: 0.006 deg (3.5x the measured, 0.3 of the old)
+# and 0.3 (7x the measured, a quarter of the old).
+add_test(NAME accuracy.azimuth_tilt_gyro_noise
+         COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DCHECK=$<TARGET_FILE:azimuth_check>
+                 -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn -DDIR=${bn_az_dir}/tilt_gyro_noise
+                 -DIMU=${CMAKE_CURRENT_LIST_DIR}/imu/gyro_white.imu -DSEED=3 -DRATE=10 -DFORM=rates
+                 -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
+                 "-DBOUNDS=inc_drift_max=0.006;inc_nees_max=0.3;min_stations=11"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/azimuth.cmake)
+set_tests_properties(accuracy.azimuth_tilt_gyro_noise PROPERTIES LABELS accuracy TIMEOUT 300)
+
 # Rotary drilling at 60 rpm, single-position stations (data/sim/rotary_well.scn,
 # 100 Hz log, seed 1; about a minute, 100 MB of log, removed after). Measured:
 # azimuth rms 0.38 deg, mean (error/sigma)^2 0.91, 0.52 m at TD (before F

@@ -19,6 +19,10 @@
 //   pos_nees_max / pos_nees_min  mean over the stations of the horizontal
 //                    NEES with the ellipse (2 dof: expected 2)
 //   min_stations     at least this many stations
+//   inc_drift_max    |inclination error at the last inclined station minus
+//                    that at the first| (deg): a drift of the tilt along the
+//                    well (the station inclination's error is printed too)
+//   inc_nees_max     mean of (inclination error / sigma)^2 (1 dof)
 // The horizontal NEES uses the ellipse (semi-axes and orientation), i.e.
 // the full east-north covariance, not only the two sigmas.
 #include <cmath>
@@ -49,7 +53,8 @@ int main(int argc, char **argv)
   }
   static const char *known[] = {"min_inc_deg", "azi_rms_max", "azi_rms_min", "azi_max_max", "azi_nees_max",
                                 "azi_nees_min", "td_err_max", "major_max", "minor_max",
-                                "pos_nees_max", "pos_nees_min", "min_stations"};
+                                "pos_nees_max", "pos_nees_min", "min_stations",
+                                "inc_drift_max", "inc_nees_max"};
   for (const auto &b : bound) {
     bool ok = false;
     for (const char *k : known) ok = ok || b.first == k;
@@ -69,18 +74,20 @@ int main(int argc, char **argv)
   const int lt = L.col("t_s"), la = L.col("azi_deg"), lsa = L.col("sigma_azi_deg"),
             lb = L.col("bit"), lin = L.col("ins_north_m"), lie = L.col("ins_east_m"),
             lma = L.col("ellipse_major_m"), lmi = L.col("ellipse_minor_m"),
-            lea = L.col("ellipse_azi_deg"), lmd = L.col("md_m");
+            lea = L.col("ellipse_azi_deg"), lmd = L.col("md_m"), linc = L.col("inc_deg"),
+            lsi = L.col("sigma_inc_deg");
   const int tt = T.col("t_s"), tinc = T.col("inc_deg"), taz = T.col("azi_deg"),
             tn = T.col("north_m"), te = T.col("east_m");
   if (lt < 0 || la < 0 || lsa < 0 || lin < 0 || lie < 0 || lma < 0 || lmi < 0 || lea < 0 ||
-      lmd < 0 || tt < 0 || tinc < 0 || taz < 0 || tn < 0 || te < 0 || T.rows.empty()) {
+      lmd < 0 || linc < 0 || lsi < 0 || tt < 0 || tinc < 0 || taz < 0 || tn < 0 || te < 0 || T.rows.empty()) {
     std::fprintf(stderr, "azimuth_check: missing columns or rows\n");
     return 2;
   }
   auto at = [](const std::vector<double> &v, int c) { return v[static_cast<std::size_t>(c)]; };
   const double d2r = 3.14159265358979323846 / 180.0;
   long n = 0, na = 0;
-  double sa2 = 0.0, amax = 0.0, anees = 0.0, pnees = 0.0, ssig = 0.0;
+  double sa2 = 0.0, amax = 0.0, anees = 0.0, pnees = 0.0, ssig = 0.0, inees = 0.0;
+  double di_first = 0.0, di_last = 0.0;
   double td_err = 0.0, td_n = 0.0, td_e = 0.0, td_maj = 0.0, td_min = 0.0, td_eazi = 0.0,
          td_nees = 0.0, td_md = 0.0, td_azi_err = 0.0, td_azi_sig = 0.0;
   std::size_t k = 0;  // truth rows and stations are both in time order
@@ -101,9 +108,13 @@ int main(int argc, char **argv)
     const double nees2 = (a > 0.0 && b > 0.0) ? along * along / (a * a) + across * across / (b * b)
                                               : HUGE_VAL;
     pnees += nees2;
-    double da = 0.0, sg = at(s, lsa);
+    double da = 0.0, sg = at(s, lsa), si = at(s, lsi);
+    const double di = at(s, linc) - at(w, tinc);
     const bool inclined = at(w, tinc) > min_inc;
     if (inclined) {
+      if (na == 0) di_first = di;
+      di_last = di;
+      inees += si > 0.0 ? (di / si) * (di / si) : HUGE_VAL;
       da = std::remainder(at(s, la) - at(w, taz), 360.0);
       ++na;
       sa2 += da * da;
@@ -111,10 +122,10 @@ int main(int argc, char **argv)
       anees += sg > 0.0 ? (da / sg) * (da / sg) : HUGE_VAL;
       ssig += sg;
     }
-    std::printf("station md %9.2f t %9.1f: dazi %+8.4f sigma %.4f deg%s, horiz err N %+7.3f "
-                "E %+7.3f m, ellipse %.3f x %.3f m at %5.1f deg, NEES2 %.2f\n",
-                at(s, lmd), t, da, sg, inclined ? "" : " (vertical)", dn, de, a, b, at(s, lea),
-                nees2);
+    std::printf("station md %9.2f t %9.1f: dinc %+7.4f sigma %.4f, dazi %+8.4f sigma %.4f deg%s, "
+                "horiz err N %+7.3f E %+7.3f m, ellipse %.3f x %.3f m at %5.1f deg, NEES2 %.2f\n",
+                at(s, lmd), t, di, si, da, sg, inclined ? "" : " (vertical)", dn, de, a, b,
+                at(s, lea), nees2);
     td_err = std::hypot(dn, de);
     td_n = dn;
     td_e = de;
@@ -131,7 +142,8 @@ int main(int argc, char **argv)
     return 1;
   }
   const double azi_rms = na ? std::sqrt(sa2 / na) : 0.0, azi_nees = na ? anees / na : 0.0,
-               pos_nees = pnees / n;
+               pos_nees = pnees / n, inc_nees = na ? inees / na : 0.0,
+               inc_drift = std::fabs(di_last - di_first);
   std::printf("stations=%ld inclined=%ld azi_rms=%.4f azi_max=%.4f azi_sigma_mean=%.4f "
               "azi_nees=%.3f pos_nees=%.3f\n",
               n, na, azi_rms, amax, na ? ssig / na : 0.0, azi_nees, pos_nees);
@@ -139,6 +151,8 @@ int main(int argc, char **argv)
               "ellipse_azi=%.1f td_nees=%.3f td_azi_err=%+.4f td_azi_sigma=%.4f\n",
               td_md, td_err, td_n, td_e, td_maj, td_min, td_eazi, td_nees, td_azi_err,
               td_azi_sig);
+  std::printf("inc_first=%+.4f inc_last=%+.4f inc_drift=%.4f inc_nees=%.3f\n", di_first, di_last,
+              inc_drift, inc_nees);
   int bad = 0;
   auto check = [&](const char *name, double v, bool is_max) {
     if (!bound.count(name)) return;
@@ -160,6 +174,8 @@ int main(int argc, char **argv)
   check("pos_nees_max", pos_nees, true);
   check("pos_nees_min", pos_nees, false);
   check("min_stations", static_cast<double>(n), false);
+  check("inc_drift_max", inc_drift, true);
+  check("inc_nees_max", inc_nees, true);
   std::printf("%s\n", bad ? "azimuth_check: FAIL" : "azimuth_check: ok");
   return bad ? 1 : 0;
 }

@@ -192,8 +192,10 @@ static void test_borehole_bad_lever(void)
   bn_real bad[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
   bn_nav_solution sol;
   bn_sample s;
-  int k, i, finite = 1;
+  bn_real huge[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+  int k, i, finite = 1, v_ok = 1;
   bad[1] = (bn_real)HUGE_VAL; /* +inf */
+  huge[0] = BN_REAL_IS_FLOAT ? (bn_real)1e30 : (bn_real)1e300;
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   bn_nav_state_set_position(&x0, lat0, lon0, h0);
   bn_nav_init(&nav, &cfg, &x0);
@@ -204,14 +206,22 @@ static void test_borehole_bad_lever(void)
   check_true("borehole: nothing kept from the refused calls", nav.ax_set == 0 && nav.n_borehole == 0);
   check_true("borehole: a valid lever accepted",
              bn_nav_aid_borehole(&nav, x_t, y_t, ok_l, BN_R(0.01)) == BN_OK && nav.ax_set == 1);
-  /* a level tool at rest, 2 s of steps with the aid each epoch */
+  /* a level tool turning about its axis at 1 rad/s, 2 s of steps with a
+   * refused lever at each epoch (1.5 m, then 1e300 m: 1e30 in float): a
+   * kept one would make the rows' velocity C (w x r) 1.5 m/s, then
+   * infinite (the fuzz finding of docs/reliability.md); the accepted
+   * 0.02 m lever makes it 0.02 m/s */
   s.dt_s = BN_R(0.01);
   for (i = 0; i < 3; ++i) s.dtheta_b[i] = s.dv_b[i] = BN_R(0.0);
+  s.dtheta_b[2] = BN_R(0.01);
   s.dv_b[2] = bn_earth_gravity(bn_earth_wgs84(), (bn_real)lat0, (bn_real)h0) * BN_R(0.01);
   for (k = 0; k < 200; ++k) {
     if (bn_nav_step(&nav, &s) != BN_OK) finite = 0;
-    if (nav.since_predict == 0) (void)bn_nav_aid_borehole(&nav, x_t, y_t, far, BN_R(0.01));
+    if (nav.since_predict == 0)
+      (void)bn_nav_aid_borehole(&nav, x_t, y_t, (k / 10) % 2 ? huge : far, BN_R(0.01));
+    if (nav.v_lin_ok && !(bn_v3_norm(nav.v_lin) < BN_R(0.1))) v_ok = 0;
   }
+  check_true("borehole: the rows' velocity keeps the accepted lever (|v_lin| < 0.1 m/s)", v_ok);
   bn_nav_get_solution(&nav, &sol);
   for (i = 0; i < 3; ++i)
     if (!(sol.sigma_pos_m[i] >= BN_R(0.0) && isfinite((double)sol.sigma_pos_m[i]) &&

@@ -14,6 +14,15 @@
  *     gyrocompassing limit).  Horizontal accelerometer biases are not
  *     separable from tilt; the test checks the tilt absorbs them exactly
  *     (phi = -b x up / g) instead.
+ *  5. An azimuth correction keeps what the rows know about the
+ *     accelerometer errors, with 15 and with 21 states: at rest they see
+ *     the l-frame combination [f x] phi - C (db_a + diag(f_b) ds_a) (g
+ *     times the tilt plus the errors in l), whose horizontal variance a P
+ *     built from that ambiguity has at zero; after a 3 deg azimuth
+ *     correction at feedback the same combination, now at the corrected
+ *     C, must still have none, and its vertical variance must be the same,
+ *     where keeping P as it was in body axes leaves (3 deg x sigma_ba)^2
+ *     (bn_ekf.h, "The attitude correction and the accelerometer errors").
  */
 #include <math.h>
 #include <stdio.h>
@@ -216,11 +225,123 @@ static void test_stationary_biases(void)
   }
 }
 
+/* the l-frame combination the rows see at rest, [f x] phi - C (db_a +
+ * diag(f_b) ds_a) (rows E, N, U; f = g e_U, f_b = C^T f; the scale term
+ * with 21 states), and its covariance h P h^T */
+static void combo_cov(const bn_ekf *f, const bn_real C[3][3], double g, double out[3][3])
+{
+  double h[3][BN_EKF_NMAX], fb[3];
+  int i, j, k;
+  memset(h, 0, sizeof h);
+  for (j = 0; j < 3; ++j) fb[j] = (double)C[2][j] * g;
+  /* [f x] phi with f = (0, 0, g): (-g phi_N, g phi_E, 0) */
+  h[0][BN_EKF_ATT + 1] = -g;
+  h[1][BN_EKF_ATT + 0] = g;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      h[i][BN_EKF_BA + j] = -(double)C[i][j];
+      if (f->n > 15) h[i][BN_EKF_SA + j] = -(double)C[i][j] * fb[j];
+    }
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      double s = 0.0;
+      int a;
+      for (a = 0; a < f->n; ++a)
+        for (k = 0; k < f->n; ++k) s += h[i][a] * (double)f->P[a][k] * h[j][k];
+      out[i][j] = s;
+    }
+}
+
+static void test_feedback_keeps_accel_knowledge(int scale_states)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0);
+  const double sb[3] = {100e-6 * 9.80665, 300e-6 * 9.80665, 200e-6 * 9.80665}; /* m/s^2 */
+  const double ss[3] = {500e-6, 400e-6, 250e-6};                               /* 1 */
+  const double psi = 3.0 * PI / 180.0;
+  const int nz = scale_states ? 6 : 3;
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {0, 0, 0}, C0[3][3], C1[3][3], q[4];
+  double L[BN_EKF_NMAX][6], sz[6], fb[3], cov0[3][3], cov1[3][3];
+  char label[96];
+  int i, j, k;
+  c.scale_states = (uint8_t)scale_states;
+  c.sa_sigma[0] = c.sa_sigma[1] = c.sa_sigma[2] = BN_R(5e-4);
+  bn_ekf_init(&f, &c);
+  /* a tool at 15 deg, toolface 40, azimuth 60 (pitch, roll, yaw) */
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(0.26),
+                   (bn_real)(0.7), (bn_real)(1.05));
+  bn_nav_state_attitude(&x, q);
+  bn_q_to_dcm(q, C0);
+  for (j = 0; j < 3; ++j) fb[j] = (double)C0[2][j] * g;
+  f.f_lp[0] = f.f_lp[1] = BN_R(0.0);
+  f.f_lp[2] = (bn_real)g; /* F's low-passed specific force: at rest */
+  /* P = L diag(sz^2) L^T: the independent sources z = (db_a, ds_a), and the
+   * tilt that cancels their l-frame effect e = C (db_a + diag(f_b) ds_a),
+   * phi_E = e_N / g, phi_N = -e_E / g (so [f x] phi = e horizontally);
+   * the azimuth 5 deg, independent */
+  memset(L, 0, sizeof L);
+  for (k = 0; k < 3; ++k) {
+    sz[k] = sb[k];
+    sz[3 + k] = ss[k];
+    L[BN_EKF_BA + k][k] = 1.0;
+    L[BN_EKF_ATT + 0][k] = (double)C0[1][k] / g;
+    L[BN_EKF_ATT + 1][k] = -(double)C0[0][k] / g;
+    if (scale_states) {
+      L[BN_EKF_SA + k][3 + k] = 1.0;
+      L[BN_EKF_ATT + 0][3 + k] = (double)C0[1][k] * fb[k] / g;
+      L[BN_EKF_ATT + 1][3 + k] = -(double)C0[0][k] * fb[k] / g;
+    }
+  }
+  for (i = 0; i < BN_EKF_NMAX; ++i)
+    for (j = 0; j < BN_EKF_NMAX; ++j) {
+      double s = (i == j) ? 1e-20 : 0.0;
+      for (k = 0; k < nz; ++k) s += L[i][k] * sz[k] * sz[k] * L[j][k];
+      f.P[i][j] = (bn_real)s;
+    }
+  f.P[BN_EKF_ATT + 2][BN_EKF_ATT + 2] = (bn_real)(0.0873 * 0.0873);
+  combo_cov(&f, (const bn_real(*)[3])C0, g, cov0);
+  f.x[BN_EKF_ATT + 2] = (bn_real)psi; /* the azimuth correction */
+  bn_ekf_feedback(&f, &x, E);
+  bn_nav_state_attitude(&x, q);
+  bn_q_to_dcm(q, C1);
+  { /* R = C1 C0^T = exp([psi e_U x]): R_10 = sin psi = -R_01 */
+    double r10 = 0.0, r01 = 0.0;
+    for (k = 0; k < 3; ++k) {
+      r10 += (double)C1[1][k] * (double)C0[0][k];
+      r01 += (double)C1[0][k] * (double)C0[1][k];
+    }
+    check_near("feedback: the correction turned C about the vertical by psi (sin)",
+               0.5 * (r10 - r01), sin(psi), BN_REAL_IS_FLOAT ? 1e-6 : 1e-12, 0.0);
+  }
+  combo_cov(&f, (const bn_real(*)[3])C1, g, cov1);
+  /* horizontally the combination has no variance (the tilt cancels it);
+   * vertically it is the accelerometer errors' own, unchanged by a turn
+   * about the vertical. Keeping the errors' P in the old body axes leaves
+   * (3 deg x sigma)^2 = 2.4e-8 (m/s^2)^2 horizontally for the 300 ug
+   * bias: the tolerances are 1000x (double) and 40x (float) below it */
+  for (i = 0; i < 2; ++i) {
+    snprintf(label, sizeof label, "feedback (%d states): the rows' combination %c: 0 before", f.n,
+             "EN"[i]);
+    check_near(label, cov0[i][i], 0.0, BN_REAL_IS_FLOAT ? 1e-11 : 1e-14, 0.0);
+    snprintf(label, sizeof label, "feedback (%d states): ... and after the azimuth correction",
+             f.n);
+    check_near(label, cov1[i][i], 0.0, BN_REAL_IS_FLOAT ? 6e-10 : 2.4e-11, 0.0);
+  }
+  snprintf(label, sizeof label, "feedback (%d states): its vertical variance unchanged", f.n);
+  check_near(label, cov1[2][2], cov0[2][2], 0.0, BN_REAL_IS_FLOAT ? 1e-5 : 1e-9);
+  check_true("feedback: P healthy", bn_ekf_health(&f, &x) == 0);
+}
+
 int main(void)
 {
   test_zupt_closed_form();
   test_gate();
   test_predict_growth();
   test_stationary_biases();
+  test_feedback_keeps_accel_knowledge(0);
+  test_feedback_keeps_accel_knowledge(1);
   return check_failures();
 }

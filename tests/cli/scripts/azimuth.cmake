@@ -5,6 +5,7 @@
 #   -DBN=borenav -DCHECK=azimuth_check -DSCN=scenario -DDIR=dir -DSEED=n
 #   -DRATE=log rate (Hz) -DFORM=rates|increments -DLAT -DLON -DH
 #   -DBOUNDS="name=value;..."  (azimuth_check's bounds)
+#   -DIMU=spec: the simulated IMU (default ln200; the filter keeps ln200)
 # Replay settings (docs/accuracy.md, "Azimuth"): --align-seconds 110 (the
 # scenarios start with 120 s at rest), ZUPT/ZARU vetoed by the depth,
 # along-hole speed, borehole constraint 0.01 m/s, ZUPT sigma 0.01 m/s, the
@@ -26,7 +27,10 @@ else()
   set(truth ${DIR}/truth.csv)
   set(depth ${DIR}/depth.csv)
   set(time_opt --time-column)
-  execute_process(COMMAND ${BN} simulate ${SCN} --imu ln200 --seed ${SEED} --time-column
+  if(NOT DEFINED IMU)
+    set(IMU ln200)
+  endif()
+  execute_process(COMMAND ${BN} simulate ${SCN} --imu ${IMU} --seed ${SEED} --time-column
                           -o ${log} --truth ${truth} --truth-rate 10 --depth ${depth}
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
