@@ -109,12 +109,14 @@ bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
 # (data/sim/iscwsa2.scn, two-position stations, 31 h at 10 Hz, seed 7;
 # a few minutes). Standard MWD (ISCWSA MWD model) gives a 1-sigma ellipse
 # of 8.5 x 2.8 m at TD. Measured: filter ellipse 2.46 x 1.80 m, actual
-# horizontal error 0.63 m, azimuth rms 0.17 deg over 113 inclined stations
+# horizontal error 0.49 m, azimuth rms 0.17 deg over 113 inclined stations
 # (seeds 1-5 and 7: docs/accuracy.md, rms 3.6 m, mean NEES 2.3; the 8.5 m
-# bound is per seed).
+# bound is per seed); station inclination mean (error/sigma)^2 2.09 (4.67
+# before the feedback turned the accelerometer errors' covariance, bn_ekf.h).
 # Bounds: the ellipse's semi-major axis below MWD's semi-minor (2.8 m: the
 # filter's own 1-sigma beats MWD in every direction), the actual error
-# below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x).
+# below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x),
+# inclination NEES 3.5 (1.7x; three quarters of the old).
 bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
-           "major_max=2.8;minor_max=2.8;td_err_max=8.5;azi_rms_max=0.5;min_stations=130"
+           "major_max=2.8;minor_max=2.8;td_err_max=8.5;azi_rms_max=0.5;inc_nees_max=3.5;min_stations=130"
            "accuracy;soak" 1800)
