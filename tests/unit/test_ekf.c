@@ -23,6 +23,8 @@
  *     C, must still have none, and its vertical variance must be the same,
  *     where keeping P as it was in body axes leaves (3 deg x sigma_ba)^2
  *     (bn_ekf.h, "The attitude correction and the accelerometer errors").
+ *  6. The accelerometer scale block of F has no column for a body axis
+ *     whose specific force is within 3 sigma of the attitude error's g phi.
  */
 #include <math.h>
 #include <stdio.h>
@@ -335,6 +337,62 @@ static void test_feedback_keeps_accel_knowledge(int scale_states)
   check_true("feedback: P healthy", bn_ekf_health(&f, &x) == 0);
 }
 
+/* Phi's accelerometer-scale columns after one prediction of a tool at rest
+ * with pitch p (rad): the length of Phi[vel][SA + j] over the velocity rows */
+static void scale_columns(double pitch, double out[3])
+{
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {0, 0, 0}, C[3][3], q[4];
+  const bn_earth *E = bn_earth_wgs84();
+  double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0};
+  bn_sample s;
+  int i, j, k;
+  c.scale_states = 1;
+  c.sa_sigma[0] = c.sa_sigma[1] = c.sa_sigma[2] = BN_R(5e-4);
+  c.sg_sigma[0] = c.sg_sigma[1] = c.sg_sigma[2] = BN_R(1e-4);
+  bn_ekf_init(&f, &c);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)pitch, 0, 0);
+  bn_nav_state_attitude(&x, q);
+  bn_q_to_dcm(q, C);
+  reading((const bn_real(*)[3])C, g, 0.01, z3, z3, &s);
+  for (k = 0; k < 10; ++k) bn_ekf_accumulate(&f, &x, E, &s);
+  bn_ekf_predict(&f, &x, E);
+  for (j = 0; j < 3; ++j) {
+    out[j] = 0.0;
+    for (i = 0; i < 3; ++i) {
+      double e = (double)f.Phi[BN_EKF_VEL + i][BN_EKF_SA + j];
+      out[j] += e * e;
+    }
+    out[j] = sqrt(out[j]);
+  }
+}
+
+/* 6. The scale block of F drops an axis whose specific force is within 3
+ *    sigma of g phi (bn_ekf.h, "Scale factors"): the default tilt sigma is
+ *    1 mrad, the threshold 3 g sqrt(2) 1e-3 = 0.042 m/s^2. A level tool
+ *    (f_b = g e_z): no column for x and y, g T for z; pitched 1 deg
+ *    (g sin 1 deg = 0.17 m/s^2 on one cross axis): that axis gets its
+ *    column, f T; pitched 0.1 deg (0.017 m/s^2, inside the threshold): not. */
+static void test_scale_column_threshold(void)
+{
+  const double g = (double)bn_earth_gravity(bn_earth_wgs84(), (bn_real)lat0, (bn_real)h0);
+  const double T = 0.1, d2r = PI / 180.0, tol = BN_REAL_IS_FLOAT ? 1e-6 : 1e-12;
+  double col[3], sum;
+  scale_columns(0.0, col);
+  check_near("scale columns, level: x none", col[0], 0.0, 0.0, 0.0);
+  check_near("scale columns, level: y none", col[1], 0.0, 0.0, 0.0);
+  check_near("scale columns, level: z is g T (m/s)", col[2], g * T, 0.0, 1e-4);
+  scale_columns(1.0 * d2r, col);
+  sum = col[0] + col[1];
+  check_near("scale columns, 1 deg: the cross axis with g sin 1 deg gets f T (m/s)", sum,
+             g * sin(1.0 * d2r) * T, 0.0, 2e-3);
+  check_true("scale columns, 1 deg: only one cross axis", col[0] * col[1] == 0.0);
+  scale_columns(0.1 * d2r, col);
+  check_near("scale columns, 0.1 deg: inside the threshold, none", col[0] + col[1], 0.0, tol, 0.0);
+}
+
 int main(void)
 {
   test_zupt_closed_form();
@@ -343,5 +401,6 @@ int main(void)
   test_stationary_biases();
   test_feedback_keeps_accel_knowledge(0);
   test_feedback_keeps_accel_knowledge(1);
+  test_scale_column_threshold();
   return check_failures();
 }
