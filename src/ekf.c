@@ -628,7 +628,7 @@ bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3], const b
  * specific force (the scale term only with 21 states). */
 static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3])
 {
-  const int n = f->n, sc = n > 15;
+  const int n = f->n;
   bn_real B[3][3], t[3];
   int i, j, k;
   for (i = 0; i < 3; ++i)
@@ -636,20 +636,18 @@ static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3
   for (j = 0; j < n; ++j) { /* rows: G P */
     for (i = 0; i < 3; ++i) {
       t[i] = BN_R(0.0);
-      for (k = 0; k < 3; ++k) {
-        t[i] += T[i][k] * f->P[BN_EKF_BA + k][j];
-        if (sc) t[i] += B[i][k] * f->P[BN_EKF_SA + k][j];
-      }
+      for (k = 0; k < 3; ++k) t[i] += T[i][k] * f->P[BN_EKF_BA + k][j];
+      if (n > 15)
+        for (k = 0; k < 3; ++k) t[i] += B[i][k] * f->P[BN_EKF_SA + k][j];
     }
     for (i = 0; i < 3; ++i) f->P[BN_EKF_BA + i][j] = t[i];
   }
   for (j = 0; j < n; ++j) { /* columns: (G P) G^T */
     for (i = 0; i < 3; ++i) {
       t[i] = BN_R(0.0);
-      for (k = 0; k < 3; ++k) {
-        t[i] += f->P[j][BN_EKF_BA + k] * T[i][k];
-        if (sc) t[i] += f->P[j][BN_EKF_SA + k] * B[i][k];
-      }
+      for (k = 0; k < 3; ++k) t[i] += f->P[j][BN_EKF_BA + k] * T[i][k];
+      if (n > 15)
+        for (k = 0; k < 3; ++k) t[i] += f->P[j][BN_EKF_SA + k] * B[i][k];
     }
     for (i = 0; i < 3; ++i) f->P[j][BN_EKF_BA + i] = t[i];
   }
@@ -657,8 +655,8 @@ static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3
 
 void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
 {
-  bn_real M, N, dq[4], rv[3], C0[3][3], C1[3][3], T[3][3], f_b[3];
-  int i, j, k;
+  bn_real M, N, dq[4], rv[3], C0[3][3], T[3][3], u[3], f_b[3];
+  int i;
   bn_earth_radii(E, x->lat_rad, &M, &N);
   bn_nav_state_add_position(x, -f->x[BN_EKF_POS + 1] / (M + x->h_m),
                             -f->x[BN_EKF_POS + 0] / ((N + x->h_m) * bn_cos(x->lat_rad)),
@@ -666,18 +664,17 @@ void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
   for (i = 0; i < 3; ++i) x->v_l[i] -= f->x[BN_EKF_VEL + i];
   bn_nav_state_fold(x);
   for (i = 0; i < 3; ++i) rv[i] = f->x[BN_EKF_ATT + i];
+  /* the body-axes turn of the correction, T = C1^T C0 = exp(-[(C0^T phi) x]) */
   bn_att_dcm(x, C0);
+  bn_m3_tmulv((const bn_real(*)[3])C0, rv, u);
+  for (i = 0; i < 3; ++i) u[i] = -u[i];
+  bn_q_from_rotvec(u, dq);
+  bn_q_to_dcm(dq, T);
+  bn_m3_tmulv((const bn_real(*)[3])C0, f->f_lp, f_b); /* F's low-passed f_l, in body axes */
+  bn_reset_accel(f, (const bn_real(*)[3])T, f_b);
   bn_q_from_rotvec(rv, dq);
   bn_q_mul(dq, x->q_b2l, x->q_b2l); /* C = exp([phi x]) C_est */
   (void)bn_q_normalize(x->q_b2l);
-  bn_att_dcm(x, C1);
-  for (i = 0; i < 3; ++i)
-    for (j = 0; j < 3; ++j) {
-      T[i][j] = BN_R(0.0);
-      for (k = 0; k < 3; ++k) T[i][j] += C1[k][i] * C0[k][j]; /* C1^T C0 */
-    }
-  bn_m3_tmulv((const bn_real(*)[3])C0, f->f_lp, f_b); /* F's low-passed f_l, in body axes */
-  bn_reset_accel(f, (const bn_real(*)[3])T, f_b);
   for (i = 0; i < 3; ++i) {
     f->b_a_mps2[i] -= f->x[BN_EKF_BA + i];
     f->b_g_rps[i] -= f->x[BN_EKF_BG + i];
