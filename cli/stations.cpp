@@ -86,6 +86,34 @@ static void angles_of(const bn_survey_tool &tool, const double C[3][3], double &
   gtf = static_cast<double>(a.gtf_rad);
 }
 
+// The heading error's second order in the horizontal covariance (stations.h,
+// "The ellipse and a large heading error").  sig2 = P_UU (rad^2), J =
+// P_(EN),U / sig2 (m/rad) the position's linear response to the heading
+// error, d = |J| the horizontal distance from the point the error turns the
+// solution about, j = J / |J|, e its perpendicular.  A heading error psi ~
+// N(0, sig2) moves that point by (cos psi - 1) d e + sin psi d j, whose
+// second moments are d^2 E[(1 - cos psi)^2] = d^2 (b / 2 - 2 a) along e and
+// d^2 E[sin^2 psi] = -d^2 b / 2 along j, with a = expm1(-sig2 / 2), b =
+// expm1(-2 sig2); the filter's linear P holds d^2 sig2 along j, so
+//   P_EN += d^2 ((b / 2 - 2 a) e e^T - (b / 2 + sig2) j j^T).
+// The subtraction stays below what P holds along j (d^2 sig2, by
+// Cauchy-Schwarz on P), so P_EN stays positive definite.
+static void heading_second_order(const bn_nav &nav, double &pEE, double &pNN, double &pEN)
+{
+  const double sig2 = static_cast<double>(nav.ekf.P[BN_EKF_ATT + 2][BN_EKF_ATT + 2]);
+  if (!(sig2 > 0.0)) return;
+  const double jE = static_cast<double>(nav.ekf.P[BN_EKF_POS][BN_EKF_ATT + 2]) / sig2,
+               jN = static_cast<double>(nav.ekf.P[BN_EKF_POS + 1][BN_EKF_ATT + 2]) / sig2;
+  const double d2 = jE * jE + jN * jN;
+  if (!(d2 > 0.0)) return;
+  const double a = std::expm1(-0.5 * sig2), b = std::expm1(-2.0 * sig2);
+  const double m_e = d2 * (0.5 * b - 2.0 * a), m_j = -d2 * (0.5 * b + sig2);  // m_j <= 0
+  const double uE = jE * jE / d2, uN = jN * jN / d2, uEN = jE * jN / d2;  // j j^T; e e^T = I - j j^T
+  pEE += m_e * (1.0 - uE) + m_j * uE;
+  pNN += m_e * (1.0 - uN) + m_j * uN;
+  pEN += -m_e * uEN + m_j * uEN;
+}
+
 void station_builder::close(const bn_nav &nav)
 {
   survey_station s;
@@ -103,22 +131,34 @@ void station_builder::close(const bn_nav &nav)
   s.inc_deg = inc * kR2D;
   s.azi_deg = azi * kR2D;
   s.gtf_deg = gtf * kR2D;
-  // 1-sigma of inclination and azimuth: J P_phi J^T, J by perturbing the
-  // attitude about E, N, U (C_true = (I + [phi x]) C_est)
+  // 1-sigma of inclination and azimuth: J P_phi J^T with C_true = (I +
+  // [phi x]) C_est.  The tool axis in l is t = C z_t (bn_survey.c), inc =
+  // atan2(h, -t_U) with h = |t_EN|, azi = atan2(t_E, t_N); phi moves t by
+  // phi x t = -[t x] phi, so J = g^T (-[t x]) with the gradients
+  //   g_inc = (-t_U t_E / h, -t_U t_N / h, h) / (h^2 + t_U^2)
+  //   g_azi = (t_N, -t_E, 0) / h^2
+  // in double (a finite difference through the float angles lost 3 % of
+  // the float build's sigma: tests/unit/test_station_sigma.cpp).
   {
-    const double d = 1e-6;
-    double J[2][3];
-    for (int j = 0; j < 3; ++j) {
-      double ph[3] = {0, 0, 0};
-      ph[j] = d;
-      double R[3][3] = {{1, -ph[2], ph[1]}, {ph[2], 1, -ph[0]}, {-ph[1], ph[0], 1}}, Cp[3][3];
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) Cp[a][b] = R[a][0] * C[0][b] + R[a][1] * C[1][b] + R[a][2] * C[2][b];
-      double i2, a2, g2;
-      angles_of(tool_, Cp, i2, a2, g2);
-      J[0][j] = (i2 - inc) / d;
-      J[1][j] = std::remainder(a2 - azi, 2.0 * 3.14159265358979323846) / d;
+    double t[3];
+    for (int a = 0; a < 3; ++a) {
+      t[a] = 0.0;
+      for (int b = 0; b < 3; ++b) t[a] += C[a][b] * static_cast<double>(tool_.C_t2b[b][2]);
     }
+    const double h = std::hypot(t[0], t[1]), n2 = h * h + t[2] * t[2];
+    double g[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    if (h > 0.0) {
+      g[0][0] = -t[2] * t[0] / h / n2;
+      g[0][1] = -t[2] * t[1] / h / n2;
+      g[1][0] = t[1] / (h * h);
+      g[1][1] = -t[0] / (h * h);
+    }
+    g[0][2] = h / n2;
+    // -[t x] = [[0, t_U, -t_N], [-t_U, 0, t_E], [t_N, -t_E, 0]]
+    const double mt[3][3] = {{0, t[2], -t[1]}, {-t[2], 0, t[0]}, {t[1], -t[0], 0}};
+    double J[2][3];
+    for (int r = 0; r < 2; ++r)
+      for (int j = 0; j < 3; ++j) J[r][j] = g[r][0] * mt[0][j] + g[r][1] * mt[1][j] + g[r][2] * mt[2][j];
     double v[2] = {0, 0};
     for (int r = 0; r < 2; ++r)
       for (int a = 0; a < 3; ++a)
@@ -130,6 +170,7 @@ void station_builder::close(const bn_nav &nav)
   double pEE = static_cast<double>(nav.ekf.P[BN_EKF_POS][BN_EKF_POS]);
   double pNN = static_cast<double>(nav.ekf.P[BN_EKF_POS + 1][BN_EKF_POS + 1]);
   double pEN = static_cast<double>(nav.ekf.P[BN_EKF_POS][BN_EKF_POS + 1]);
+  heading_second_order(nav, pEE, pNN, pEN);
   s.s_east_m = std::sqrt(std::fmax(pEE, 0.0));
   s.s_north_m = std::sqrt(std::fmax(pNN, 0.0));
   s.s_tvd_m = std::sqrt(std::fmax(static_cast<double>(nav.ekf.P[BN_EKF_POS + 2][BN_EKF_POS + 2]), 0.0));

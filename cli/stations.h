@@ -4,6 +4,21 @@
 // G-total and Earth-rate QC, 1-sigma and the horizontal error ellipse from
 // the filter covariance; written as the survey listing CSV (formats.md) and
 // as a WITSML 1.4.1.1 trajectory.
+//
+// The ellipse and a large heading error.  The filter's covariance is linear
+// in the heading error psi: a point at horizontal distance d from where the
+// error turns the solution (the start, for an error carried from the
+// alignment) moves d psi across, and the covariance says nothing along d.
+// The true move is (cos psi - 1) d along d and sin psi d across; for the
+// single-position gyrocompass's 5 deg sigma the along part, d psi^2 / 2
+// always toward the pivot, is larger than the along-hole sigma the depth
+// gives (docs/accuracy.md, "The stations over 30 seeds": -D dpsi^2 / 2
+// matches the along-hole error to 3 % on seed 22).  The listing's
+// sigma_north/east and ellipse are therefore the second moments of that
+// move for psi ~ N(0, P_UU) (stations.cpp, heading_second_order), with d
+// and its direction from the filter's own P (the position's covariance with
+// the heading), added to the linear P; for a heading sigma of 0.4 deg it
+// changes the ellipse by under 0.01 %.
 #ifndef BN_CLI_STATIONS_H
 #define BN_CLI_STATIONS_H
 

@@ -7,6 +7,10 @@
 # b / (We cos lat): 1 deg/h of turn-on bias at 51.08 deg N is 6.1 deg.
 add_executable(azimuth_check ${CMAKE_CURRENT_LIST_DIR}/azimuth_check.cpp)
 target_link_libraries(azimuth_check PRIVATE bn_host)
+# the same stations over Monte Carlo runs, with chi-square bands
+# (tests/common/chi2.h; docs/accuracy.md, "The stations over 30 seeds")
+add_executable(station_mc ${CMAKE_CURRENT_LIST_DIR}/station_mc.cpp)
+target_link_libraries(station_mc PRIVATE bn_host bn_testlib)
 set(bn_az_dir ${CMAKE_CURRENT_BINARY_DIR}/azimuth)
 function(bn_az_test name scn seed rate form lat lon h bounds labels timeout)
   add_test(NAME accuracy.azimuth_${name}
@@ -120,3 +124,31 @@ bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
 bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
            "major_max=2.8;minor_max=2.8;td_err_max=8.5;azi_rms_max=0.5;inc_nees_max=3.5;min_stations=130"
            "accuracy;soak" 1800)
+
+# The stations' Monte Carlo consistency (docs/accuracy.md, "The stations
+# over 30 seeds"): the 300 m single-position well, seeds 1-30, each replayed
+# as above, then station_mc: per station the mean over the runs of each
+# NEES against its two-sided 95 % chi-square band for 30 runs (inc, azi 1
+# dof: [0.560, 1.566]; hor 2 dof: [1.349, 2.777]). Oracle: the simulator's
+# truth and the chi-square distribution (tests/common/chi2.h). Measured:
+# azimuth 1.24-1.34 on all 10 inclined stations (in the band), inclination
+# mean 1.06 (the vertical first station 2.37, above: its error is the tilt's
+# length, which is not Gaussian), horizontal 0.87-2.45 (9 of 11 in the band,
+# the first two below it); before the listing's ellipse took the heading
+# error's second order (cli/stations.h) the horizontal rose to 4.51 at TD,
+# 5 of 11 stations above the band (the along-hole error, -d psi^2 / 2).
+# The TVD is pessimistic (0.15-0.48, every station below the band: the
+# depth aid's reading noise taken as independent from window to window,
+# docs/accuracy.md). Bounds: the azimuth on every inclined station in the
+# band; no more than one station's horizontal NEES above it (the old ellipse
+# had 5); the inclination's mean over the stations below the band's top;
+# the TVD's mean below 1 (a TVD sigma that fell below its error fails).
+# About 3 min (30 simulations and replays); label soak: not in CI.
+add_test(NAME accuracy.stations_monte_carlo_30
+         COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DCHECK=$<TARGET_FILE:azimuth_check>
+                 -DMC=$<TARGET_FILE:station_mc> -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn
+                 -DDIR=${bn_az_dir}/stations_mc -DRUNS=30 -DRATE=10 -DFORM=rates
+                 -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
+                 "-DBOUNDS=azi_in_band_min=100;hor_above_max=10;inc_anees_max=1.566;tvd_anees_max=1;min_runs=30"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/scripts/station_mc.cmake)
+set_tests_properties(accuracy.stations_monte_carlo_30 PROPERTIES LABELS "accuracy;soak" TIMEOUT 1800)

@@ -23,15 +23,16 @@
 //                    that at the first| (deg): a drift of the tilt along the
 //                    well (the station inclination's error is printed too)
 //   inc_nees_max     mean of (inclination error / sigma)^2 (1 dof)
-// The horizontal NEES uses the ellipse (semi-axes and orientation), i.e.
-// the full east-north covariance, not only the two sigmas.
+// The errors are station_errors.h's (the horizontal NEES with the ellipse,
+// i.e. the full east-north covariance, not only the two sigmas).  Over
+// Monte Carlo runs: station_mc.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <string>
 
-#include "table_io.h"
+#include "station_errors.h"
 
 int main(int argc, char **argv)
 {
@@ -65,77 +66,45 @@ int main(int argc, char **argv)
   }
   const double min_inc = bound.count("min_inc_deg") ? bound["min_inc_deg"] : 1.0;
 
-  bn::table L, T;
+  std::vector<bn_test::station_error> st;
   std::string err;
-  if (!bn::read_table(argv[1], L, err) || !bn::read_table(argv[2], T, err)) {
+  if (!bn_test::read_station_errors(argv[1], argv[2], min_inc, st, err)) {
     std::fprintf(stderr, "azimuth_check: %s\n", err.c_str());
     return 2;
   }
-  const int lt = L.col("t_s"), la = L.col("azi_deg"), lsa = L.col("sigma_azi_deg"),
-            lb = L.col("bit"), lin = L.col("ins_north_m"), lie = L.col("ins_east_m"),
-            lma = L.col("ellipse_major_m"), lmi = L.col("ellipse_minor_m"),
-            lea = L.col("ellipse_azi_deg"), lmd = L.col("md_m"), linc = L.col("inc_deg"),
-            lsi = L.col("sigma_inc_deg");
-  const int tt = T.col("t_s"), tinc = T.col("inc_deg"), taz = T.col("azi_deg"),
-            tn = T.col("north_m"), te = T.col("east_m");
-  if (lt < 0 || la < 0 || lsa < 0 || lin < 0 || lie < 0 || lma < 0 || lmi < 0 || lea < 0 ||
-      lmd < 0 || linc < 0 || lsi < 0 || tt < 0 || tinc < 0 || taz < 0 || tn < 0 || te < 0 || T.rows.empty()) {
-    std::fprintf(stderr, "azimuth_check: missing columns or rows\n");
-    return 2;
-  }
-  auto at = [](const std::vector<double> &v, int c) { return v[static_cast<std::size_t>(c)]; };
-  const double d2r = 3.14159265358979323846 / 180.0;
   long n = 0, na = 0;
   double sa2 = 0.0, amax = 0.0, anees = 0.0, pnees = 0.0, ssig = 0.0, inees = 0.0;
   double di_first = 0.0, di_last = 0.0;
   double td_err = 0.0, td_n = 0.0, td_e = 0.0, td_maj = 0.0, td_min = 0.0, td_eazi = 0.0,
          td_nees = 0.0, td_md = 0.0, td_azi_err = 0.0, td_azi_sig = 0.0;
-  std::size_t k = 0;  // truth rows and stations are both in time order
-  for (std::size_t r = 0; r < L.rows.size(); ++r) {
-    const std::vector<double> &s = L.rows[r];
-    if (lb >= 0 && at(s, lb) > 0) continue;  // the bit projection
-    const double t = at(s, lt);
-    while (k + 1 < T.rows.size() &&
-           std::fabs(at(T.rows[k + 1], tt) - t) <= std::fabs(at(T.rows[k], tt) - t))
-      ++k;
-    const std::vector<double> &w = T.rows[k];
+  for (const bn_test::station_error &e : st) {
     ++n;
-    // horizontal INS error against the truth, and its NEES with the ellipse
-    const double dn = at(s, lin) - at(w, tn), de = at(s, lie) - at(w, te);
-    const double ea = at(s, lea) * d2r, a = at(s, lma), b = at(s, lmi);
-    const double along = dn * std::cos(ea) + de * std::sin(ea);   // major axis
-    const double across = -dn * std::sin(ea) + de * std::cos(ea);
-    const double nees2 = (a > 0.0 && b > 0.0) ? along * along / (a * a) + across * across / (b * b)
-                                              : HUGE_VAL;
-    pnees += nees2;
-    double da = 0.0, sg = at(s, lsa), si = at(s, lsi);
-    const double di = at(s, linc) - at(w, tinc);
-    const bool inclined = at(w, tinc) > min_inc;
-    if (inclined) {
-      if (na == 0) di_first = di;
-      di_last = di;
-      inees += si > 0.0 ? (di / si) * (di / si) : HUGE_VAL;
-      da = std::remainder(at(s, la) - at(w, taz), 360.0);
+    pnees += e.nees_h;
+    if (e.inclined) {
+      if (na == 0) di_first = e.dinc_deg;
+      di_last = e.dinc_deg;
+      inees += bn_test::nees1(e.dinc_deg, e.sig_inc_deg);
       ++na;
-      sa2 += da * da;
-      amax = std::fmax(amax, std::fabs(da));
-      anees += sg > 0.0 ? (da / sg) * (da / sg) : HUGE_VAL;
-      ssig += sg;
+      sa2 += e.dazi_deg * e.dazi_deg;
+      amax = std::fmax(amax, std::fabs(e.dazi_deg));
+      anees += bn_test::nees1(e.dazi_deg, e.sig_azi_deg);
+      ssig += e.sig_azi_deg;
     }
     std::printf("station md %9.2f t %9.1f: dinc %+7.4f sigma %.4f, dazi %+8.4f sigma %.4f deg%s, "
                 "horiz err N %+7.3f E %+7.3f m, ellipse %.3f x %.3f m at %5.1f deg, NEES2 %.2f\n",
-                at(s, lmd), t, di, si, da, sg, inclined ? "" : " (vertical)", dn, de, a, b,
-                at(s, lea), nees2);
-    td_err = std::hypot(dn, de);
-    td_n = dn;
-    td_e = de;
-    td_maj = a;
-    td_min = b;
-    td_eazi = at(s, lea);
-    td_nees = nees2;
-    td_md = at(s, lmd);
-    td_azi_err = da;
-    td_azi_sig = sg;
+                e.md_m, e.t_s, e.dinc_deg, e.sig_inc_deg, e.dazi_deg, e.sig_azi_deg,
+                e.inclined ? "" : " (vertical)", e.dn_m, e.de_m, e.major_m, e.minor_m,
+                e.ell_azi_deg, e.nees_h);
+    td_err = std::hypot(e.dn_m, e.de_m);
+    td_n = e.dn_m;
+    td_e = e.de_m;
+    td_maj = e.major_m;
+    td_min = e.minor_m;
+    td_eazi = e.ell_azi_deg;
+    td_nees = e.nees_h;
+    td_md = e.md_m;
+    td_azi_err = e.dazi_deg;
+    td_azi_sig = e.sig_azi_deg;
   }
   if (n == 0) {
     std::fprintf(stderr, "azimuth_check: no stations\n");
