@@ -17,8 +17,9 @@
 // sigma_north/east and ellipse are therefore the second moments of that
 // move for psi ~ N(0, P_UU) (stations.cpp, heading_second_order), with d
 // and its direction from the filter's own P (the position's covariance with
-// the heading), added to the linear P; for a heading sigma of 0.4 deg it
-// changes the ellipse by under 0.01 %.
+// the heading), added to the linear P.  On two-position stations and ISCWSA
+// #2's (heading sigma 0.2-0.4 deg) it moves a listed sigma or semi-axis by
+// 1 mm at most (measured over 30 and 16 seeds).
 #ifndef BN_CLI_STATIONS_H
 #define BN_CLI_STATIONS_H
 
