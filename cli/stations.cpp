@@ -164,6 +164,11 @@ void station_builder::close(const bn_nav &nav)
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
           v[r] += J[r][a] * static_cast<double>(nav.ekf.P[BN_EKF_ATT + a][BN_EKF_ATT + b]) * J[r][b];
+    // exactly vertical (h = 0) the gradient is undefined: inc is then |phi_EN|
+    // itself, whose mean square is P_EE + P_NN
+    if (!(h > 0.0))
+      v[0] = static_cast<double>(nav.ekf.P[BN_EKF_ATT][BN_EKF_ATT]) +
+             static_cast<double>(nav.ekf.P[BN_EKF_ATT + 1][BN_EKF_ATT + 1]);
     s.s_inc_deg = std::sqrt(std::fmax(v[0], 0.0)) * kR2D;
     s.s_azi_deg = std::sqrt(std::fmax(v[1], 0.0)) * kR2D;
   }

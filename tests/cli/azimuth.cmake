@@ -143,14 +143,14 @@ bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
 # band; no more than one station's horizontal NEES above it (the old ellipse
 # had 5); the inclination's mean over the stations below the band's top;
 # the TVD's mean below 1 (a TVD sigma that fell below its error fails).
-# About 150 s (30 simulations and replays; label soak, so not in the asan
+# About 140 s (30 simulations and replays; label soak, so not in the asan
 # phase of .ci/run). Double build only: the listing's arithmetic is double
 # in both builds, and the float core is held to the double one by the soak
-# and long tests; a float run would add its 150 s to CI's float phase.
+# and long tests; a float run would add its 140-180 s to CI's float phase.
 if(NOT BORENAV_REAL_FLOAT)
   add_test(NAME accuracy.stations_monte_carlo_30
-           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DCHECK=$<TARGET_FILE:azimuth_check>
-                   -DMC=$<TARGET_FILE:station_mc> -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn
+           COMMAND ${CMAKE_COMMAND} -DBN=$<TARGET_FILE:borenav_cli> -DMC=$<TARGET_FILE:station_mc>
+                   -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn
                    -DDIR=${bn_az_dir}/stations_mc -DRUNS=30 -DRATE=10 -DFORM=rates
                    -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
                    "-DBOUNDS=azi_in_band_min=100;hor_above_max=10;inc_anees_max=1.566;tvd_anees_max=1;min_runs=30"

@@ -29,9 +29,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <string>
 
+#include "bounds.h"
 #include "station_errors.h"
 
 int main(int argc, char **argv)
@@ -40,31 +40,19 @@ int main(int argc, char **argv)
     std::fprintf(stderr, "usage: azimuth_check LISTING TRUTH [BOUND=VALUE ...]\n");
     return 2;
   }
-  std::map<std::string, double> bound;
+  bn_test::bounds bound("azimuth_check");
   for (int i = 3; i < argc; ++i) {
-    std::string a = argv[i];
-    std::size_t eq = a.find('=');
-    char *end = nullptr;
-    double v = eq == std::string::npos ? 0.0 : std::strtod(a.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || !end || *end != '\0' || !std::isfinite(v)) {
-      std::fprintf(stderr, "azimuth_check: '%s' is not NAME=NUMBER\n", argv[i]);
-      return 2;
-    }
-    bound[a.substr(0, eq)] = v;
-  }
-  static const char *known[] = {"min_inc_deg", "azi_rms_max", "azi_rms_min", "azi_max_max", "azi_nees_max",
-                                "azi_nees_min", "td_err_max", "major_max", "minor_max",
-                                "pos_nees_max", "pos_nees_min", "min_stations",
-                                "inc_drift_max", "inc_nees_max"};
-  for (const auto &b : bound) {
-    bool ok = false;
-    for (const char *k : known) ok = ok || b.first == k;
-    if (!ok) {
-      std::fprintf(stderr, "azimuth_check: unknown bound '%s'\n", b.first.c_str());
+    bool ok = true;
+    if (!bound.parse(argv[i], ok) || !ok) {
+      if (ok) std::fprintf(stderr, "azimuth_check: '%s' is not NAME=NUMBER\n", argv[i]);
       return 2;
     }
   }
-  const double min_inc = bound.count("min_inc_deg") ? bound["min_inc_deg"] : 1.0;
+  if (!bound.known({"min_inc_deg", "azi_rms_max", "azi_rms_min", "azi_max_max", "azi_nees_max",
+                    "azi_nees_min", "td_err_max", "major_max", "minor_max", "pos_nees_max",
+                    "pos_nees_min", "min_stations", "inc_drift_max", "inc_nees_max"}))
+    return 2;
+  const double min_inc = bound.get("min_inc_deg", 1.0);
 
   std::vector<bn_test::station_error> st;
   std::string err;
@@ -122,16 +110,7 @@ int main(int argc, char **argv)
               td_azi_sig);
   std::printf("inc_first=%+.4f inc_last=%+.4f inc_drift=%.4f inc_nees=%.3f\n", di_first, di_last,
               inc_drift, inc_nees);
-  int bad = 0;
-  auto check = [&](const char *name, double v, bool is_max) {
-    if (!bound.count(name)) return;
-    const double lim = bound[name];
-    const bool ok = is_max ? v <= lim : v >= lim;
-    if (!ok) {
-      std::printf("FAIL %s: %.4g %s %.4g\n", name, v, is_max ? ">" : "<", lim);
-      ++bad;
-    }
-  };
+  auto check = [&](const char *name, double v, bool is_max) { bound.check(name, v, is_max); };
   check("azi_rms_max", azi_rms, true);
   check("azi_rms_min", azi_rms, false);
   check("azi_max_max", amax, true);
@@ -145,6 +124,6 @@ int main(int argc, char **argv)
   check("min_stations", static_cast<double>(n), false);
   check("inc_drift_max", inc_drift, true);
   check("inc_nees_max", inc_nees, true);
-  std::printf("%s\n", bad ? "azimuth_check: FAIL" : "azimuth_check: ok");
-  return bad ? 1 : 0;
+  std::printf("%s\n", bound.failed() ? "azimuth_check: FAIL" : "azimuth_check: ok");
+  return bound.failed() ? 1 : 0;
 }

@@ -27,10 +27,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "bounds.h"
 #include "chi2.h"
 #include "station_errors.h"
 
@@ -58,21 +58,11 @@ double station_nees(const bn_test::station_error &e, int q)
 int main(int argc, char **argv)
 {
   std::vector<std::string> files;
-  std::map<std::string, double> bound;
+  bn_test::bounds bound("station_mc");
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    std::size_t eq = a.find('=');
-    if (eq == std::string::npos) {
-      files.push_back(a);
-      continue;
-    }
-    char *end = nullptr;
-    double v = std::strtod(a.c_str() + eq + 1, &end);
-    if (!end || *end != '\0' || !std::isfinite(v)) {
-      std::fprintf(stderr, "station_mc: '%s' is not NAME=NUMBER\n", argv[i]);
-      return 2;
-    }
-    bound[a.substr(0, eq)] = v;
+    bool ok = true;
+    if (!bound.parse(argv[i], ok)) files.push_back(argv[i]);
+    if (!ok) return 2;
   }
   if (files.size() < 2 || files.size() % 2) {
     std::fprintf(stderr, "usage: station_mc LISTING TRUTH [LISTING TRUTH ...] [BOUND=VALUE ...]\n");
@@ -80,18 +70,12 @@ int main(int argc, char **argv)
   }
   quantity qs[4] = {{"inc", 1.0, {}, {}}, {"azi", 1.0, {}, {}}, {"hor", 2.0, {}, {}},
                     {"tvd", 1.0, {}, {}}};
-  for (const auto &b : bound) {
-    bool ok = b.first == "min_inc_deg" || b.first == "md_tol_m" || b.first == "min_runs";
-    for (const quantity &q : qs)
-      for (const char *s : {"_anees_max", "_anees_min", "_in_band_min", "_above_max", "_below_max"})
-        ok = ok || b.first == std::string(q.name) + s;
-    if (!ok) {
-      std::fprintf(stderr, "station_mc: unknown bound '%s'\n", b.first.c_str());
-      return 2;
-    }
-  }
-  const double min_inc = bound.count("min_inc_deg") ? bound["min_inc_deg"] : 1.0;
-  const double md_tol = bound.count("md_tol_m") ? bound["md_tol_m"] : 1.0;
+  std::vector<std::string> names = {"min_inc_deg", "md_tol_m", "min_runs"};
+  for (const quantity &q : qs)
+    for (const char *s : {"_anees_max", "_anees_min", "_in_band_min", "_above_max", "_below_max"})
+      names.push_back(std::string(q.name) + s);
+  if (!bound.known(names)) return 2;
+  const double min_inc = bound.get("min_inc_deg", 1.0), md_tol = bound.get("md_tol_m", 1.0);
   const int runs = static_cast<int>(files.size() / 2);
 
   std::vector<double> md0;  // the first run's true MD per station
@@ -143,14 +127,7 @@ int main(int argc, char **argv)
     }
     std::printf("\n");
   }
-  int bad = 0;
-  auto check = [&](const std::string &name, double v, bool is_max) {
-    if (!bound.count(name)) return;
-    const double lim = bound[name];
-    if (is_max ? v <= lim : v >= lim) return;
-    std::printf("FAIL %s: %.4g %s %.4g\n", name.c_str(), v, is_max ? ">" : "<", lim);
-    ++bad;
-  };
+  auto check = [&](const std::string &name, double v, bool is_max) { bound.check(name, v, is_max); };
   for (const quantity &q : qs) {
     const double lo = chi2_quantile(runs * q.dof, 0.025) / runs,
                  hi = chi2_quantile(runs * q.dof, 0.975) / runs;
@@ -185,6 +162,6 @@ int main(int argc, char **argv)
     check(p + "_below_max", below * pct, true);
   }
   check("min_runs", runs, false);
-  std::printf("%s\n", bad ? "station_mc: FAIL" : "station_mc: ok");
-  return bad ? 1 : 0;
+  std::printf("%s\n", bound.failed() ? "station_mc: FAIL" : "station_mc: ok");
+  return bound.failed() ? 1 : 0;
 }

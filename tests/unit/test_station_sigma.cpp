@@ -1,6 +1,9 @@
 // test_station_sigma: the survey listing's 1-sigma (cli/stations.h, "The
 // ellipse and a large heading error"), through station_builder::station_now
 // on a bn_nav whose P is set by hand.  Oracles, closed forms:
+//  - an exactly vertical tool: the inclination is the tilt error's length
+//    |phi_EN|, whose mean square is P_EE + P_NN (the gradient is undefined
+//    there; it gave 0);
 //  - a tool at 30 deg with a 1e-4 rad attitude sigma (correlated): the
 //    linear J P J^T of inclination and azimuth, J by a central difference
 //    here of the test's own formulas inc = atan2(|t_EN|, -t_U), azi =
@@ -74,6 +77,17 @@ double inc_of(const double t[3]) { return std::atan2(std::hypot(t[0], t[1]), -t[
 
 int main()
 {
+  {  // exactly vertical: inc is |phi_EN|, sigma_inc sqrt(P_EE + P_NN)
+    fixture fx(0.0);
+    const double s = 3e-4;
+    fx.set(BN_EKF_ATT + 0, BN_EKF_ATT + 0, s * s);
+    fx.set(BN_EKF_ATT + 1, BN_EKF_ATT + 1, 4.0 * s * s);
+    fx.set(BN_EKF_ATT + 2, BN_EKF_ATT + 2, 100.0 * s * s);
+    const bn::survey_station st = fx.station();
+    check_true("vertical: the tool axis exactly down", -fx.C[0][2] == 0.0 && -fx.C[1][2] == 0.0);
+    check_near("vertical: sigma_inc = sqrt(P_EE + P_NN) (deg)", st.s_inc_deg,
+               std::sqrt(5.0) * s / kD2R, 0.0, 1e-6);  // P is bn_real: float rounding
+  }
   {  // 30 deg, correlated attitude errors: the linear sigma
     fixture fx(30.0 * kD2R);
     const double s = 1e-4;

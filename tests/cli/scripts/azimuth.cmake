@@ -3,6 +3,7 @@
 # horizontal position (and their 1-sigma) against the truth with
 # azimuth_check (tests/cli/azimuth_check.cpp).
 #   -DBN=borenav -DCHECK=azimuth_check -DSCN=scenario -DDIR=dir -DSEED=n
+#   (without CHECK the listing and truth are only written: station_mc.cmake)
 #   -DRATE=log rate (Hz) -DFORM=rates|increments -DLAT -DLON -DH
 #   -DBOUNDS="name=value;..."  (azimuth_check's bounds)
 #   -DIMU=spec: the simulated IMU (default ln200; the filter keeps ln200)
@@ -51,9 +52,11 @@ endif()
 if(NOT DEFINED LOG)
   file(REMOVE ${log})
 endif()
-execute_process(COMMAND ${CHECK} ${DIR}/stations.csv ${truth} ${BOUNDS}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "${out}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "azimuth_check: a figure is outside its bound (above)")
+if(CHECK)
+  execute_process(COMMAND ${CHECK} ${DIR}/stations.csv ${truth} ${BOUNDS}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message(STATUS "${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "azimuth_check: a figure is outside its bound (above)")
+  endif()
 endif()

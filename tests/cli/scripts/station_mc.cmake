@@ -2,12 +2,12 @@
 # (docs/accuracy.md, "The stations over 30 seeds"): SCN simulated with seeds
 # 1..RUNS and replayed by azimuth.cmake (the same settings), then
 # station_mc (tests/cli/station_mc.cpp) over the listings and truths with
-# BOUNDS. The listings are kept, the truths and depth logs removed.
-#   -DBN=borenav -DCHECK=azimuth_check -DMC=station_mc -DSCN=scenario
+# BOUNDS. The listings are kept, the truths, depth logs and trajectories removed.
+#   -DBN=borenav -DMC=station_mc -DSCN=scenario
 #   -DDIR=dir -DRUNS=n -DRATE -DFORM -DLAT -DLON -DH -DBOUNDS="name=value;..."
 set(pairs "")
 foreach(seed RANGE 1 ${RUNS})
-  execute_process(COMMAND ${CMAKE_COMMAND} -DBN=${BN} -DCHECK=${CHECK} -DSCN=${SCN}
+  execute_process(COMMAND ${CMAKE_COMMAND} -DBN=${BN} -DSCN=${SCN}
                           -DDIR=${DIR}/${seed} -DSEED=${seed} -DRATE=${RATE} -DFORM=${FORM}
                           -DLAT=${LAT} -DLON=${LON} -DH=${H} -DBOUNDS=
                           -P ${CMAKE_CURRENT_LIST_DIR}/azimuth.cmake
@@ -19,8 +19,8 @@ foreach(seed RANGE 1 ${RUNS})
 endforeach()
 execute_process(COMMAND ${MC} ${pairs} ${BOUNDS} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message(STATUS "${out}")
-foreach(seed RANGE 1 ${RUNS})  # the listings are kept; the truths are 15 MB each
-  file(REMOVE ${DIR}/${seed}/truth.csv ${DIR}/${seed}/depth.csv)
+foreach(seed RANGE 1 ${RUNS})  # the listings are kept; the truths are 15 MB each, the trajectories 2
+  file(REMOVE ${DIR}/${seed}/truth.csv ${DIR}/${seed}/depth.csv ${DIR}/${seed}/traj.csv)
 endforeach()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "station_mc: a figure is outside its bound (above)")
