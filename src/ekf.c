@@ -48,6 +48,14 @@ bn_ekf_cfg bn_ekf_cfg_default(void)
     c.floor_var[BN_EKF_SA + i] = BN_R(1e-14);
     c.floor_var[BN_EKF_SG + i] = BN_R(1e-14);
   }
+  /* the along-hole and hole-line states sit after the rest (from 15 or
+   * 21): their floors are those indices' (1e-14: 0.1 um of distance, 1e-7
+   * of scale) */
+  for (i = 21; i < BN_EKF_NMAX; ++i) c.floor_var[i] = BN_R(1e-14);
+  c.along_hole = 0;
+  c.hole_line = 0;
+  c.tool_axis_b[2] = -BN_R(1.0); /* downhole: -z (conventions.md) */
+  c.md_scale_sigma = BN_R(0.0);
   c.gate = BN_R(16.0);
   c.f_tau_s = BN_R(60.0);
   return c;
@@ -69,10 +77,22 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
       return BN_E_ARG;
   }
   if (!bn_pos(cfg->p0_ba_scale) || !bn_pos(cfg->p0_bg_scale) || !bn_pos(cfg->gate) ||
-      !(cfg->f_tau_s >= BN_R(0.0)) || !bn_isfinite(cfg->f_tau_s))
+      !(cfg->f_tau_s >= BN_R(0.0)) || !bn_isfinite(cfg->f_tau_s) || cfg->along_hole > 2 ||
+      cfg->hole_line > 1)
     return BN_E_ARG;
+  if (cfg->along_hole || cfg->hole_line) {
+    bn_real na = bn_v3_dot(cfg->tool_axis_b, cfg->tool_axis_b);
+    if (!bn_isfinite(na)) return BN_E_NANINF;
+    if (!(bn_fabs(na - BN_R(1.0)) < BN_R(1e-3))) return BN_E_ARG; /* not a unit axis */
+    if (cfg->along_hole == 2 && !bn_pos(cfg->md_scale_sigma)) return BN_E_ARG;
+  }
   f->cfg = *cfg;
   f->n = cfg->scale_states ? (uint8_t)21 : (uint8_t)15;
+  f->i_ah = cfg->along_hole ? f->n : (uint8_t)0;
+  f->n = (uint8_t)(f->n + cfg->along_hole);
+  f->i_hl = cfg->hole_line ? f->n : (uint8_t)0;
+  f->n = (uint8_t)(f->n + 3 * cfg->hole_line);
+  f->ah_started = f->hl_started = 0;
   for (i = 0; i < BN_EKF_NMAX; ++i) {
     f->x[i] = BN_R(0.0);
     for (j = 0; j < BN_EKF_NMAX; ++j) f->P[i][j] = BN_R(0.0);
@@ -91,6 +111,15 @@ bn_status bn_ekf_init(bn_ekf *f, const bn_ekf_cfg *cfg)
     f->b_a_mps2[i] = f->b_g_rps[i] = BN_R(0.0);
     f->s_a[i] = f->s_g[i] = BN_R(0.0);
   }
+  /* the distance before the first reading is a placeholder (1 m):
+   * bn_ekf_along_hole_start replaces it, and nothing reads it before */
+  if (f->i_ah) f->P[f->i_ah][f->i_ah] = BN_R(1.0);
+  if (cfg->along_hole == 2) f->P[f->i_ah + 1][f->i_ah + 1] = BN_SQ(cfg->md_scale_sigma);
+  if (f->i_hl)
+    for (i = 0; i < 3; ++i) f->P[f->i_hl + i][f->i_hl + i] = BN_R(1.0); /* placeholder, as above */
+  f->s_ah_m = f->md0_m = 0.0;
+  f->k_md = BN_R(0.0);
+  f->q_hl[0] = f->q_hl[1] = f->q_hl[2] = BN_R(0.0);
   {
     bn_ekf_accum z = {0};
     f->acc = z;
@@ -141,7 +170,14 @@ void bn_ekf_accumulate(bn_ekf *f, const bn_nav_state *x, const bn_earth *E, cons
       a->C_dt[i][j] += C[i][j] * s->dt_s;
       a->Cw_dt[i][j] += C[i][j] * s->dtheta_b[j];
     }
-  if (f->n > 15) {
+  if (f->i_ah || f->i_hl) {
+    bn_real a_l[3], u;
+    bn_m3_mulv((const bn_real(*)[3])C, f->cfg.tool_axis_b, a_l);
+    u = bn_v3_dot(a_l, x->v_l);
+    a->ah_dt += u * s->dt_s;
+    for (i = 0; i < 3; ++i) a->hl_dt[i] += (x->v_l[i] - u * a_l[i]) * s->dt_s;
+  }
+  if (f->cfg.scale_states) {
     /* sum C_ij C_kj dt: the scale block's C diag(C^T f) for any f_F fixed
      * in l over the interval (bn_ekf.h, "Scale factors") */
     int k;
@@ -274,7 +310,7 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     for (j = 0; j < 3; ++j) {
       f->F[BN_EKF_VEL + i][BN_EKF_BA + j] = -a->C_dt[i][j];
       f->F[BN_EKF_ATT + i][BN_EKF_BG + j] = a->C_dt[i][j];
-      if (n > 15) f->F[BN_EKF_ATT + i][BN_EKF_SG + j] = a->Cw_dt[i][j];
+      if (c->scale_states) f->F[BN_EKF_ATT + i][BN_EKF_SG + j] = a->Cw_dt[i][j];
     }
   }
   {
@@ -305,11 +341,47 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
       for (i = 0; i < 3; ++i) fT[i] = f->v_lin[i] - f->v_lin_prev[i] + wv[i];
       fT[2] += el.g_mps2 * T;
     }
+    if (f->i_ah || f->i_hl) {
+      /* the along-hole and hole-line rows, v the rows' velocity when given
+       * (bn_ekf.h, "The along-hole states", "The hole-line states"):
+       *   d(ds_ah) = (a_l T) . dv + (v x a_l T) . phi
+       *   d(dq_hl) = (I - a a^T) T dv - u T [a x] phi - a T (v_p x a) . phi */
+      bn_real aT[3], am[3], va[3], vr[3], na;
+      for (i = 0; i < 3; ++i) {
+        aT[i] = BN_R(0.0);
+        for (k = 0; k < 3; ++k) aT[i] += a->C_dt[i][k] * c->tool_axis_b[k];
+        vr[i] = (f->v_lin_set && f->v_lin_prev_set) ? BN_R(0.5) * (f->v_lin[i] + f->v_lin_prev[i])
+                                                     : x->v_l[i];
+      }
+      if (f->i_ah) {
+        const int r = f->i_ah;
+        bn_v3_cross(vr, aT, va);
+        for (i = 0; i < 3; ++i) {
+          f->F[r][BN_EKF_VEL + i] = aT[i];
+          f->F[r][BN_EKF_ATT + i] = va[i];
+        }
+      }
+      na = bn_v3_norm(aT);
+      if (f->i_hl && na > BN_R(0.0)) {
+        const int r = f->i_hl;
+        bn_real u, vp[3], pa[3];
+        bn_v3_scale(aT, BN_R(1.0) / na, am); /* the interval's mean axis, unit */
+        u = bn_v3_dot(am, vr);
+        for (i = 0; i < 3; ++i) vp[i] = vr[i] - u * am[i];
+        bn_v3_cross(vp, am, pa);
+        for (i = 0; i < 3; ++i)
+          for (j = 0; j < 3; ++j)
+            f->F[r + i][BN_EKF_VEL + j] = (((i == j) ? BN_R(1.0) : BN_R(0.0)) - am[i] * am[j]) * T;
+        bn_set_skew(f->F, r, BN_EKF_ATT, am, -u * T); /* -u T [a x] */
+        for (i = 0; i < 3; ++i)
+          for (j = 0; j < 3; ++j) f->F[r + i][BN_EKF_ATT + j] -= am[i] * pa[j] * T;
+      }
+    }
     bn_v3_copy(f->v_lin_prev, f->v_lin);
     f->v_lin_prev_set = f->v_lin_set;
     f->v_lin_set = 0;
     bn_set_skew(f->F, BN_EKF_VEL, BN_EKF_ATT, fT, BN_R(1.0));
-    if (n > 15) {
+    if (c->scale_states) {
       /* -C diag(C^T f_F) T from the sums (only k >= i stored: symmetric);
        * no column for a body axis whose (C^T f_F) T is within BN_EKF_F_K
        * sigma of the attitude error's g phi T (bn_ekf.h, "Scale factors") */
@@ -400,6 +472,8 @@ bn_status bn_ekf_predict(bn_ekf *f, const bn_nav_state *x, const bn_earth *E)
     }
   }
   bn_floor_diag(f);
+  f->s_ah_m += (double)a->ah_dt;
+  for (i = 0; i < 3; ++i) f->q_hl[i] += a->hl_dt[i];
   {
     bn_ekf_accum z = {0};
     f->acc = z;
@@ -531,7 +605,7 @@ bn_status bn_ekf_update_zaru(bn_ekf *f, const bn_nav_state *x, const bn_earth *E
     h[BN_EKF_BG + i] = -BN_R(1.0);
     /* the scale error multiplies the true rate, the predicted Earth rate:
      * the measured mean carries the noise of the innovation itself */
-    if (f->n > 15) h[BN_EKF_SG + i] = -pred[i];
+    if (f->cfg.scale_states) h[BN_EKF_SG + i] = -pred[i];
     for (j = 0; j < 3; ++j) {
       bn_real s = BN_R(0.0);
       for (k = 0; k < 3; ++k) s += C[k][i] * Sw[k][j]; /* (C^T [w_ie x])_ij */
@@ -621,6 +695,82 @@ bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3], const b
   return st;
 }
 
+bn_status bn_ekf_along_hole_start(bn_ekf *f, double md_m, bn_real sigma_m)
+{
+  int i;
+  const int r = f->i_ah;
+  if (!r) return BN_E_STATE;
+  if (!bn_isfinite(md_m) || !bn_isfinite(sigma_m)) return BN_E_NANINF;
+  if (!(sigma_m > BN_R(0.0))) return BN_E_ARG;
+  /* s_est = md_m now: its error is the reading's, independent of the rest */
+  f->s_ah_m = md_m - (double)f->acc.ah_dt;
+  f->md0_m = md_m;
+  for (i = 0; i < f->n; ++i) f->P[r][i] = f->P[i][r] = BN_R(0.0);
+  f->P[r][r] = BN_SQ(sigma_m);
+  f->x[r] = BN_R(0.0);
+  f->ah_started = 1;
+  return BN_OK;
+}
+
+double bn_ekf_along_hole(const bn_ekf *f) { return f->s_ah_m + (double)f->acc.ah_dt; }
+
+bn_status bn_ekf_update_along_hole(bn_ekf *f, double md_m, bn_real sigma_m, bn_ekf_innov *info)
+{
+  bn_real h[BN_EKF_NMAX];
+  double D, z;
+  if (!f->i_ah || !f->ah_started) return BN_E_STATE;
+  if (!bn_isfinite(md_m) || !bn_isfinite(sigma_m)) return BN_E_NANINF;
+  bn_h_zero(h);
+  D = md_m - f->md0_m;
+  h[f->i_ah] = BN_R(1.0);
+  if (f->cfg.along_hole == 2) h[f->i_ah + 1] = (bn_real)D;
+  z = bn_ekf_along_hole(f) - (md_m - (double)f->k_md * D);
+  return bn_ekf_update(f, h, (bn_real)z, BN_SQ(sigma_m), BN_R(0.0), info);
+}
+
+bn_status bn_ekf_hole_line_start(bn_ekf *f, const bn_real q0_l[3], bn_real sigma_m)
+{
+  int i, j;
+  const int r = f->i_hl;
+  if (!r) return BN_E_STATE;
+  if (!bn_isfinite(sigma_m)) return BN_E_NANINF;
+  if (!(sigma_m > BN_R(0.0))) return BN_E_ARG;
+  if (q0_l && (!bn_isfinite(q0_l[0]) || !bn_isfinite(q0_l[1]) || !bn_isfinite(q0_l[2])))
+    return BN_E_NANINF;
+  for (j = 0; j < 3; ++j) {
+    f->q_hl[j] = (q0_l ? q0_l[j] : BN_R(0.0)) - f->acc.hl_dt[j]; /* q = q0 now */
+    for (i = 0; i < f->n; ++i) f->P[r + j][i] = f->P[i][r + j] = BN_R(0.0);
+    f->P[r + j][r + j] = BN_SQ(sigma_m);
+    f->x[r + j] = BN_R(0.0);
+  }
+  f->hl_started = 1;
+  return BN_OK;
+}
+
+void bn_ekf_hole_line(const bn_ekf *f, bn_real q_l[3])
+{
+  int i;
+  for (i = 0; i < 3; ++i) q_l[i] = f->q_hl[i] + f->acc.hl_dt[i];
+}
+
+bn_status bn_ekf_update_hole_line(bn_ekf *f, const bn_real q_meas_l[3], bn_real sigma_m,
+                                  bn_ekf_innov info[3])
+{
+  bn_real h[BN_EKF_NMAX], q[3];
+  bn_status st = BN_OK;
+  int i;
+  if (!f->i_hl || !f->hl_started) return BN_E_STATE;
+  if (!bn_isfinite(sigma_m)) return BN_E_NANINF;
+  bn_ekf_hole_line(f, q);
+  for (i = 0; i < 3; ++i) {
+    bn_real z = q[i] - (q_meas_l ? q_meas_l[i] : BN_R(0.0));
+    bn_h_zero(h);
+    h[f->i_hl + i] = BN_R(1.0);
+    st = bn_worse(st, bn_ekf_update(f, h, z, sigma_m * sigma_m, BN_R(0.0), info ? &info[i] : NULL));
+  }
+  return st;
+}
+
 /* The reset of the accelerometer errors under the attitude correction
  * C1 = exp([phi x]) C0 (bn_ekf.h, "The attitude correction and the
  * accelerometer errors"): P <- G P G^T with G the identity but the bias
@@ -637,7 +787,7 @@ static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3
     for (i = 0; i < 3; ++i) {
       t[i] = BN_R(0.0);
       for (k = 0; k < 3; ++k) t[i] += T[i][k] * f->P[BN_EKF_BA + k][j];
-      if (n > 15)
+      if (f->cfg.scale_states)
         for (k = 0; k < 3; ++k) t[i] += B[i][k] * f->P[BN_EKF_SA + k][j];
     }
     for (i = 0; i < 3; ++i) f->P[BN_EKF_BA + i][j] = t[i];
@@ -646,7 +796,7 @@ static void bn_reset_accel(bn_ekf *f, const bn_real T[3][3], const bn_real f_b[3
     for (i = 0; i < 3; ++i) {
       t[i] = BN_R(0.0);
       for (k = 0; k < 3; ++k) t[i] += f->P[j][BN_EKF_BA + k] * T[i][k];
-      if (n > 15)
+      if (f->cfg.scale_states)
         for (k = 0; k < 3; ++k) t[i] += f->P[j][BN_EKF_SA + k] * B[i][k];
     }
     for (i = 0; i < 3; ++i) f->P[j][BN_EKF_BA + i] = t[i];
@@ -678,11 +828,17 @@ void bn_ekf_feedback(bn_ekf *f, bn_nav_state *x, const bn_earth *E)
   for (i = 0; i < 3; ++i) {
     f->b_a_mps2[i] -= f->x[BN_EKF_BA + i];
     f->b_g_rps[i] -= f->x[BN_EKF_BG + i];
-    if (f->n > 15) {
+    if (f->cfg.scale_states) {
       f->s_a[i] -= f->x[BN_EKF_SA + i];
       f->s_g[i] -= f->x[BN_EKF_SG + i];
     }
   }
+  if (f->i_ah) {
+    f->s_ah_m -= (double)f->x[f->i_ah];
+    if (f->cfg.along_hole == 2) f->k_md -= f->x[f->i_ah + 1];
+  }
+  if (f->i_hl)
+    for (i = 0; i < 3; ++i) f->q_hl[i] -= f->x[f->i_hl + i];
   for (i = 0; i < BN_EKF_NMAX; ++i) {
     f->x_fed[i] += f->x[i];
     f->x[i] = BN_R(0.0);

@@ -41,6 +41,7 @@ static void bn_nav_clear_innov(bn_nav *n)
   n->last_height = bn_innov_none;
   n->last_axial = bn_innov_none;
   n->last_borehole[0] = n->last_borehole[1] = bn_innov_none;
+  n->last_hole_line[0] = n->last_hole_line[1] = n->last_hole_line[2] = bn_innov_none;
 }
 
 bn_status bn_nav_init(bn_nav *n, const bn_nav_cfg *cfg, const bn_nav_state *x0)
@@ -466,6 +467,61 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
     if (st == BN_OK) bn_nav_axis_seen(n, a_b, NULL);
   }
   if (st == BN_OK) n->n_axial++;
+  return bn_nav_finish_aid(n, st);
+}
+
+bn_status bn_nav_aid_depth(bn_nav *n, double md_m, bn_real sigma_m)
+{
+  bn_status st;
+  if (!n) return BN_E_ARG;
+  if (!n->cfg.filter || !n->ekf.i_ah) return BN_E_STATE;
+  if (!n->ekf.ah_started) {
+    st = bn_ekf_along_hole_start(&n->ekf, md_m, sigma_m);
+    n->last_axial = bn_innov_none;
+    if (st == BN_OK) bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, NULL);
+    return st;
+  }
+  st = bn_ekf_update_along_hole(&n->ekf, md_m, sigma_m, &n->last_axial);
+  if (st == BN_OK) {
+    bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, NULL);
+    n->n_axial++;
+  }
+  return bn_nav_finish_aid(n, st);
+}
+
+bn_status bn_nav_aid_hole_line(bn_nav *n, const bn_real lever_b_m[3], bn_real sigma_m)
+{
+  bn_status st;
+  bn_real q[4], C[3][3], a_l[3], r_l[3], p[3], u;
+  int i;
+  if (!n) return BN_E_ARG;
+  if (!n->cfg.filter || !n->ekf.i_hl) return BN_E_STATE;
+  if (lever_b_m) {
+    if (!bn_isfinite(lever_b_m[0]) || !bn_isfinite(lever_b_m[1]) || !bn_isfinite(lever_b_m[2]))
+      return BN_E_NANINF;
+    if (!(bn_v3_dot(lever_b_m, lever_b_m) <= BN_NAV_LEVER_MAX_M * BN_NAV_LEVER_MAX_M))
+      return BN_E_RANGE;
+  }
+  /* the lever arm's offset across the axis, (I - a a^T) C r */
+  bn_v3_set(p, BN_R(0.0), BN_R(0.0), BN_R(0.0));
+  if (lever_b_m) {
+    bn_nav_state_attitude(&n->mech.x, q);
+    bn_q_to_dcm(q, C);
+    bn_m3_mulv((const bn_real(*)[3])C, n->cfg.ekf.tool_axis_b, a_l);
+    bn_m3_mulv((const bn_real(*)[3])C, lever_b_m, r_l);
+    u = bn_v3_dot(a_l, r_l);
+    for (i = 0; i < 3; ++i) p[i] = r_l[i] - u * a_l[i];
+  }
+  if (!n->ekf.hl_started) {
+    st = bn_ekf_hole_line_start(&n->ekf, p, sigma_m);
+    if (st == BN_OK) bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m);
+    return st;
+  }
+  st = bn_ekf_update_hole_line(&n->ekf, p, sigma_m, n->last_hole_line);
+  if (st == BN_OK) {
+    bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m);
+    n->n_hole_line++;
+  }
   return bn_nav_finish_aid(n, st);
 }
 

@@ -1,12 +1,16 @@
 /**
  * @file bn_ekf.h
  * @brief Closed-loop error-state extended Kalman filter around the
- *        mechanization (bn_mech.h): 15 states, or 21 with scale factors.
+ *        mechanization (bn_mech.h): 15 states, or 21 with scale factors,
+ *        plus one or two along-hole states for measured depth and three
+ *        hole-line states for the borehole constraint's position form.
  *
  * @par Error state (all errors are estimate minus truth)
  *   x = [dr_l (3, m ENU), dv_l (3, m/s ENU), phi (3, rad, l frame),
  *        db_a (3, m/s^2 body), db_g (3, rad/s body),
- *        ds_a (3, 1), ds_g (3, 1)]                (the last six optional)
+ *        ds_a (3, 1), ds_g (3, 1),                (optional)
+ *        ds_ah (m), dk_md (1),                    (optional, after the rest)
+ *        dq_hl (3, m ENU)]                        (optional, last)
  * with the attitude error phi defined by C_b2l_est = (I - [phi x]) C_b2l
  * (Titterton & Weston 2004, sec. 12.3), and the sensors compensated as
  * f_c = (f_meas - b_a_est)/(1 + s_a_est) per axis, likewise the gyros.
@@ -21,6 +25,47 @@
  *   d(ds)/dt  = 0 (random constant)
  * with dw_el(dv) = [-dvN/(M+h), dvE/(N+h), dvE tan(lat)/(N+h)],
  * C = C_b2l, f_l = C f_b.
+ *
+ * @par The along-hole states (measured depth; cfg.along_hole)
+ * The filter integrates the distance travelled along the tool axis a_b
+ * (body, unit; cfg.tool_axis_b), s = integral of (C a_b) . v dt (in double,
+ * s_ah_m), and carries its error ds_ah and, with along_hole = 2, the depth
+ * log's scale error dk_md (a random constant, 1-sigma cfg.md_scale_sigma).
+ * With a_l = C a_b and C_est = (I - [phi x]) C,
+ *   d(ds_ah)/dt = a_l . dv + (v x a_l) . phi,        d(dk_md)/dt = 0,
+ * v taken as the rows' velocity (bn_ekf_set_v_lin) when given: along the
+ * axis, where the attitude term vanishes.  A depth reading md = MD (1 + k)
+ * + e (scale from the first reading md_0, e white, 1-sigma the reading's)
+ * is then one scalar update (bn_ekf_update_along_hole):
+ *   z = s_est - (md - k_est D) = ds_ah + D dk_md - e,   D = md - md_0.
+ * Why a distance and not the speed dMD/dt over a window: consecutive
+ * windows share a reading, so the speeds' errors are (e_k - e_k-1) / T,
+ * and a filter that takes them as independent lets the along-hole
+ * position wander as a random walk of 2 sigma^2 per window, while the
+ * true error telescopes to e_N - e_0 (docs/drilling.md; measured: the TVD
+ * sigma 2-4x the actual error over 30 seeds, docs/accuracy.md).  Here each
+ * reading enters once, and the along-hole error stays at the reading's
+ * plus the scale's k D.
+ *
+ * @par The hole-line states (the borehole constraint as position; cfg.hole_line)
+ * The tool moves along its own axis, so the part of its velocity across
+ * the axis integrates to the sensor's excursion from the line the axis
+ * traces (vibration, the lever arm's circle): bounded, a centimetre or two,
+ * where the borehole constraint's white velocity noise (bn_nav_aid_borehole)
+ * lets the filter's cross-track and vertical position random-walk (its
+ * variance grows by about sigma_v^2 T per epoch: measured 0.065 m of TVD
+ * sigma at the 300 m well's TD for 0.01 m of error, docs/accuracy.md).  The
+ * filter integrates (3 states, l frame, bn_real q_hl)
+ *   q = integral of (I - a_l a_l^T) v dt,
+ * whose truth is that excursion, and a reading "q = the lever arm's own
+ * displacement" (bn_ekf_update_hole_line) pins the position to the axis's
+ * trace; its errors then come from the attitude only, as a minimum
+ * curvature survey's do.  With C_est = (I - [phi x]) C, a_est = a + a x
+ * phi, v = u a + v_p (u = a . v, v_p across: the lever arm's):
+ *   d(dq)/dt = (I - a a^T) dv - u [a x] phi - a ((v_p x a)^T phi),
+ * v again the rows' velocity when given.  A heading error turns v and a
+ * together (dv = v x phi): (I - a a^T)(v x phi) = u (a x phi), and the
+ * row gives zero for it, as the borehole rows do (bn_nav.h).
  *
  * @par Discretisation (stated)
  * The mechanization calls bn_ekf_accumulate() every sample; it sums the
@@ -122,8 +167,8 @@
  * accumulate in x until bn_ekf_feedback() moves them into the navigation
  * state and the sensor compensation, then x is reset to zero.
  *
- * No heap: all matrices live in the instance (about 4 n^2 reals: 14 kB in
- * double, 7 kB in float for n = 21).
+ * No heap: all matrices live in the instance (about 4 NMAX^2 reals: 22 kB
+ * in double, 11 kB in float for NMAX = 26).
  */
 #ifndef BORENAV_BN_EKF_H
 #define BORENAV_BN_EKF_H
@@ -144,7 +189,7 @@ enum {
   BN_EKF_BG = 12,  /**< gyro bias error, rad/s */
   BN_EKF_SA = 15,  /**< accelerometer scale-factor error, 1 */
   BN_EKF_SG = 18,  /**< gyro scale-factor error, 1 */
-  BN_EKF_NMAX = 21
+  BN_EKF_NMAX = 26 /**< 21, two along-hole states (at f->i_ah) and three hole-line (f->i_hl) */
 };
 
 /** Health flags (bit field), see bn_ekf_health(). */
@@ -179,6 +224,11 @@ typedef struct {
   bn_real floor_var[BN_EKF_NMAX]; /**< variance floors, per state (unit^2) */
   bn_real gate;                /**< chi-square gate on nu^2/S (1 dof): 16 = 4 sigma */
   bn_real f_tau_s;             /**< low-pass of f_l in F (s; 0: none); see above */
+  uint8_t along_hole;          /**< along-hole states: 0 none, 1 ds_ah, 2 ds_ah and dk_md */
+  bn_real tool_axis_b[3];      /**< the tool axis in body axes (unit, default -z) for
+                                    s_ah and q_hl */
+  bn_real md_scale_sigma;      /**< depth scale error sigma (1), along_hole = 2 */
+  uint8_t hole_line;           /**< 1: the three hole-line states dq_hl (file comment) */
 } bn_ekf_cfg;
 
 /** The result of one scalar update (PX4 EKF2 style). */
@@ -199,6 +249,8 @@ typedef struct {
   bn_real Cw_dt[3][3];  /**< sum of C diag(dtheta) (rad) */
   bn_real w_il_dt[3];   /**< sum of w_il dt (rad) */
   bn_real w_c_dt[3];    /**< sum of (2 w_ie + w_el) dt (rad) */
+  bn_real ah_dt;        /**< sum of (C a_b) . v dt (m): the along-hole distance */
+  bn_real hl_dt[3];     /**< sum of (I - a a^T) v dt (m, ENU): the hole-line excursion */
 } bn_ekf_accum;
 
 /** Phases of the prediction hook (bn_ekf.hook). */
@@ -215,7 +267,11 @@ typedef void (*bn_ekf_hook_fn)(void *ctx, const struct bn_ekf_s *f, int phase);
 /** The filter instance (caller-owned). */
 typedef struct bn_ekf_s {
   bn_ekf_cfg cfg;
-  uint8_t n;                            /**< 15 or 21 */
+  uint8_t n;                            /**< 15 or 21, plus cfg.along_hole */
+  uint8_t i_ah;                         /**< index of ds_ah (n of the rest), 0: none */
+  uint8_t ah_started;                   /**< 1: the first depth reading is in */
+  uint8_t i_hl;                         /**< index of dq_hl (3), 0: none */
+  uint8_t hl_started;                   /**< 1: bn_ekf_hole_line_start was called */
   bn_real x[BN_EKF_NMAX];               /**< error state, reset by feedback */
   bn_real P[BN_EKF_NMAX][BN_EKF_NMAX];  /**< covariance */
   bn_real Phi[BN_EKF_NMAX][BN_EKF_NMAX];/**< workspace: transition matrix */
@@ -227,6 +283,11 @@ typedef struct bn_ekf_s {
   bn_real b_g_rps[3];                   /**< gyro bias estimate (rad/s) */
   bn_real s_a[3];                       /**< accel scale-factor estimate (1) */
   bn_real s_g[3];                       /**< gyro scale-factor estimate (1) */
+  double s_ah_m;                        /**< along-hole distance estimate (m, the
+                                             depth log's datum from its first reading) */
+  double md0_m;                         /**< that first reading (m): the scale's origin */
+  bn_real k_md;                         /**< depth scale estimate (1) */
+  bn_real q_hl[3];                      /**< hole-line excursion estimate (m, ENU) */
   /** corrections fed back since the last prediction (sum of x at each
    *  bn_ekf_feedback), for a smoother */
   bn_real x_fed[BN_EKF_NMAX];
@@ -368,6 +429,53 @@ bn_status bn_ekf_update_body_velocity_ref(bn_ekf *f, const bn_nav_state *x, cons
                                           const bn_real v_ref_l[3], bn_real v_meas_mps,
                                           bn_real sigma_mps, bn_ekf_innov *info);
 
+/**
+ * Start the along-hole distance at the first depth reading md_m (m): s_ah
+ * = md_m plus the distance integrated since the last prediction, ds_ah a
+ * fresh error of 1-sigma sigma_m (the reading's), uncorrelated with the
+ * rest; md_m is the scale's origin.  A second call restarts it (after a
+ * gap in the depth log).
+ * @return BN_OK; BN_E_STATE without along-hole states; BN_E_NANINF,
+ *         BN_E_ARG (sigma_m <= 0).
+ */
+bn_status bn_ekf_along_hole_start(bn_ekf *f, double md_m, bn_real sigma_m);
+
+/**
+ * A depth reading md_m (m, 1-sigma sigma_m) as the along-hole distance:
+ * z = s_est - (md - k_est (md - md_0)), h: 1 at ds_ah, (md - md_0) at
+ * dk_md (file comment, "The along-hole states").  Gated.
+ * @return as bn_ekf_update; BN_E_STATE before bn_ekf_along_hole_start.
+ */
+bn_status bn_ekf_update_along_hole(bn_ekf *f, double md_m, bn_real sigma_m, bn_ekf_innov *info);
+
+/** The along-hole distance estimate now (m): s_ah_m plus the part of the
+ *  interval since the last prediction. */
+double bn_ekf_along_hole(const bn_ekf *f);
+
+/**
+ * Start the hole-line excursion: q_hl = q0_l now (ENU, m; NULL: zero; the
+ * lever arm's own offset across the axis, so that later readings are that
+ * offset as it turns), dq_hl a fresh error of 1-sigma sigma_m per axis,
+ * uncorrelated with the rest.
+ * @return BN_OK; BN_E_STATE without hole-line states; BN_E_NANINF, BN_E_ARG.
+ */
+bn_status bn_ekf_hole_line_start(bn_ekf *f, const bn_real q0_l[3], bn_real sigma_m);
+
+/**
+ * The borehole constraint as position: three scalar updates z_i = q_i -
+ * q_meas_i, h = 1 at dq_hl + i, R = sigma_m^2; q_meas_l (ENU, m) the
+ * sensor's lever-arm offset across the axis, (I - a a^T) C r_b (NULL: zero),
+ * as at the start; sigma_m the sensor's excursion in the hole (vibration,
+ * clearance).  info may be NULL or an array of 3.
+ * @return the worst of the three; BN_E_STATE before bn_ekf_hole_line_start.
+ */
+bn_status bn_ekf_update_hole_line(bn_ekf *f, const bn_real q_meas_l[3], bn_real sigma_m,
+                                  bn_ekf_innov info[3]);
+
+/** The hole-line excursion estimate now (m, ENU): q_hl plus the part of
+ *  the interval since the last prediction. */
+void bn_ekf_hole_line(const bn_ekf *f, bn_real q_l[3]);
+
 /** Position in the local ENU frame at the current point: z = dr measured as
  *  (est - meas) in metres E, N, U; mask as above. */
 bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],
@@ -378,7 +486,7 @@ bn_status bn_ekf_update_position(bn_ekf *f, const bn_real dpos_enu_m[3],
  * Move the estimated errors into the navigation state and the sensor
  * compensation, then reset x to zero: position -= dr (through M, N), v -= dv,
  * q_b2l = exp(phi) * q_b2l (after folding the mechanization's residual),
- * b_est -= db, s_est -= ds; and turn the accelerometer errors' part of P
+ * b_est -= db, s_est -= ds, s_ah -= ds_ah, k_md -= dk_md, q_hl -= dq_hl; and turn the accelerometer errors' part of P
  * with the attitude ("The attitude correction and the accelerometer
  * errors" above).
  */

@@ -119,8 +119,10 @@ typedef struct {
   bn_real w_T;             /**< its duration (s) */
   unsigned flags;          /**< BN_NAV_* of the last step */
   bn_ekf_innov last_zupt[3], last_zaru[3], last_height, last_axial, last_borehole[2];
+  bn_ekf_innov last_hole_line[3];
   bn_real w_b_rps[3];      /**< last compensated body rate (rad/s), for lever arms */
   uint32_t n_samples, n_zupt, n_zaru, n_height, n_axial, n_borehole, n_rejected;
+  uint32_t n_hole_line;
   uint32_t n_resets;       /**< velocity covariance resets (BN_NAV_RESET) */
   uint8_t zupt_rej_run;    /**< ZUPT epochs rejected in a row */
   uint8_t vibrating;       /**< vibration declared (vib_blocks noisy blocks in a row) */
@@ -210,6 +212,20 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
                                  bn_real sigma_mps);
 
 /**
+ * Measured depth as the along-hole distance (needs cfg.ekf.along_hole):
+ * the first call starts the distance at md_m (the reading's 1-sigma
+ * sigma_m its error), each later one is a gated update of the filter's
+ * along-hole distance by the reading, then feedback (bn_ekf.h, "The
+ * along-hole states": each reading enters once, so the along-hole error
+ * does not random-walk as with bn_nav_aid_axial_speed over windows that
+ * share their readings).  Either marks the tool axis seen for the rows'
+ * velocity.  Counted in n_axial, innovation in last_axial.
+ * @return BN_OK, BN_REJECTED; BN_E_ARG (NULL), BN_E_STATE (no filter or
+ *         no along-hole states), BN_E_NANINF, BN_E_ARG (sigma_m <= 0).
+ */
+bn_status bn_nav_aid_depth(bn_nav *n, double md_m, bn_real sigma_m);
+
+/**
  * The borehole (non-holonomic) constraint: the spin axis does not move
  * across the hole, so the sensor's velocity across the tool axis is the
  * lever-arm term w x r only (r_b: the sensor's offset from the spin axis,
@@ -225,6 +241,22 @@ bn_status bn_nav_aid_axial_speed(bn_nav *n, const bn_real a_b[3], bn_real v_mps,
  */
 bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y_t_b[3],
                               const bn_real lever_b_m[3], bn_real sigma_mps);
+
+/**
+ * The borehole constraint as position (needs cfg.ekf.hole_line): the
+ * sensor stays within sigma_m (m: vibration, clearance) of the line its
+ * own tool axis traces (bn_ekf.h, "The hole-line states").  The first call
+ * starts the excursion at the lever arm's offset across the axis (lever_b_m:
+ * the sensor's offset from the spin axis, body, m; NULL: none); each later
+ * one is three gated updates (bn_ekf_update_hole_line), then feedback.  It
+ * bounds the cross-track and vertical position to what the attitude
+ * errors make of them, where the velocity form alone lets them random-walk
+ * with its noise.  Counted in n_hole_line, innovations in last_hole_line.
+ * @return BN_OK, BN_REJECTED; BN_E_ARG (NULL), BN_E_STATE (no filter or no
+ *         hole-line states), BN_E_NANINF / BN_E_RANGE for the lever arm
+ *         (as bn_nav_aid_borehole), BN_E_ARG (sigma_m <= 0).
+ */
+bn_status bn_nav_aid_hole_line(bn_nav *n, const bn_real lever_b_m[3], bn_real sigma_m);
 
 /** Largest lever arm bn_nav_aid_borehole() takes (m): a sensor further
  *  off the spin axis is not in a borehole tool (the CLI's --lever-arm

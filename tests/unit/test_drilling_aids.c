@@ -20,6 +20,29 @@
  *     velocity (the core before, bn_nav.h) the row's (dv x u) . phi term
  *     took 12 % off the E and N attitude sigmas in this one update
  *     (2.865 -> 2.531 deg; start sigmas 2 mm/s and 2.9 deg).
+ *  4. A refused lever arm leaves nothing behind.
+ *  5. Measured depth as the along-hole distance (bn_nav_aid_depth; bn_ekf.h,
+ *     "The along-hole states"): the hole of case 2 drilled for 2000 s at
+ *     10 Hz, a depth reading every 10 s with a white error of 2 cm.  Each
+ *     reading enters once, so the along-hole position error is the
+ *     distance's (at most a reading's, 2 cm, right after one) plus the
+ *     datum's, which nothing observes: the start position's (1 cm) less
+ *     the first reading's error, c = dr_0 - e_0, constant in the model
+ *     (in a straight hole d(dr . a)/dt = d(ds)/dt = a . dv).  So its sigma
+ *     is at most 0.02 + sqrt(0.01^2 + 0.02^2) = 4.2 cm (Cauchy-Schwarz) at
+ *     any time, and the actual error within 3 of it.  The same readings as speeds
+ *     over the 10 s windows (bn_nav_aid_axial_speed, sigma sqrt(2) 2 cm /
+ *     10 s) are taken as independent, and the sigma random-walks: about
+ *     sqrt(2 N) 2 cm = 0.4 m after N = 200 windows, while the actual error
+ *     telescopes to two readings' (the contrast is checked too).
+ *     Across the hole, with the borehole constraint (5 mm/s) at each epoch
+ *     and the hole line (bn_nav_aid_hole_line, 1 cm) too: in the hole's
+ *     vertical plane the sigma is bounded as the along-hole one (datum
+ *     1 cm plus a reading 1 cm: 2.4 cm; measured 1.2 cm) where the velocity
+ *     form alone random-walks (measured 7.2 cm, checked above 3x); across
+ *     it horizontally the sigma is the heading error's times the departure
+ *     (measured 0.20 m), which neither aid observes: the hole line must
+ *     leave it (checked: at least 80 %, measured 94 %).
  */
 #include <math.h>
 #include <stdio.h>
@@ -75,6 +98,33 @@ static void test_row(void)
   }
 }
 
+/* The readings of a tool moving at the constant velocity v (ENU, m/s) with
+ * its attitude C_b2l constant in l, at latitude lat and height h (the
+ * interval's middle): f_l = (2 w_ie + w_el) x v - g_l, w = w_ie + w_el
+ * (M, N the radii of curvature). */
+static void hole_sample(const bn_real C[3][3], const double v[3], double lat, double h, double M,
+                        double N, double dt, bn_sample *s)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  double g = (double)bn_earth_gravity(E, (bn_real)lat, (bn_real)h);
+  double w_ie[3] = {0.0, E->we_rps * cos(lat), E->we_rps * sin(lat)};
+  double w_el[3] = {-v[1] / (M + h), v[0] / (N + h), v[0] * tan(lat) / (N + h)};
+  double a[3], f[3], w[3];
+  int i;
+  for (i = 0; i < 3; ++i) {
+    a[i] = 2.0 * w_ie[i] + w_el[i];
+    w[i] = w_ie[i] + w_el[i];
+  }
+  f[0] = a[1] * v[2] - a[2] * v[1];
+  f[1] = a[2] * v[0] - a[0] * v[2];
+  f[2] = a[0] * v[1] - a[1] * v[0] + g;
+  s->dt_s = (bn_real)dt;
+  for (i = 0; i < 3; ++i) {
+    s->dv_b[i] = (bn_real)(((double)C[0][i] * f[0] + (double)C[1][i] * f[1] + (double)C[2][i] * f[2]) * dt);
+    s->dtheta_b[i] = (bn_real)(((double)C[0][i] * w[0] + (double)C[1][i] * w[1] + (double)C[2][i] * w[2]) * dt);
+  }
+}
+
 static void test_inclined_hole(void)
 {
   const bn_earth *E = bn_earth_wgs84();
@@ -108,24 +158,8 @@ static void test_inclined_hole(void)
   bn_nav_init(&nav, &cfg, &x0);
   for (k = 1; k <= n; ++k) {
     double tm = ((double)k - 0.5) * dt;
-    double lat = lat0 + v[1] * tm / (M + h0), h = h0 + v[2] * tm;
-    double g = (double)bn_earth_gravity(E, (bn_real)lat, (bn_real)h);
-    double w_ie[3] = {0.0, E->we_rps * cos(lat), E->we_rps * sin(lat)};
-    double w_el[3] = {-v[1] / (M + h), v[0] / (N + h), v[0] * tan(lat) / (N + h)};
-    double a[3], f[3], w[3];
     bn_sample s;
-    for (i = 0; i < 3; ++i) {
-      a[i] = 2.0 * w_ie[i] + w_el[i];
-      w[i] = w_ie[i] + w_el[i];
-    }
-    f[0] = a[1] * v[2] - a[2] * v[1];
-    f[1] = a[2] * v[0] - a[0] * v[2];
-    f[2] = a[0] * v[1] - a[1] * v[0] + g;
-    s.dt_s = (bn_real)dt;
-    for (i = 0; i < 3; ++i) {
-      s.dv_b[i] = (bn_real)(((double)C[0][i] * f[0] + (double)C[1][i] * f[1] + (double)C[2][i] * f[2]) * dt);
-      s.dtheta_b[i] = (bn_real)(((double)C[0][i] * w[0] + (double)C[1][i] * w[1] + (double)C[2][i] * w[2]) * dt);
-    }
+    hole_sample((const bn_real(*)[3])C, v, lat0 + v[1] * tm / (M + h0), h0 + v[2] * tm, M, N, dt, &s);
     bn_nav_step(&nav, &s);
     if (nav.since_predict == 0) bn_nav_aid_borehole(&nav, x_t, y_t, NULL, BN_R(0.005));
     if (k % 100 == 0) bn_nav_aid_axial_speed(&nav, a_b, (bn_real)speed, BN_R(0.002));
@@ -142,6 +176,125 @@ static void test_inclined_hole(void)
     check_near("inclined hole: velocity error removed (m/s)", err, 0.0, 1e-3, 0.0);
     check_true("inclined hole: updates applied", nav.n_borehole > 1000 && nav.n_axial >= 119);
   }
+}
+
+/* Case 5: one run of the inclined hole at 10 Hz with depth readings every
+ * 10 s (error e_k, a fixed pseudo-random sequence of 1-sigma sr), as the
+ * distance (as_speed 0) or as window speeds (1).  Out: the along-axis
+ * position error and sigma at the end (m). */
+static void depth_run(int as_speed, int hole_line, double sr, double *err_along, double *sig_along,
+                      double err_cross[2], double sig_cross[2])
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double rate = 10.0, dt = 1.0 / rate, T = 2000.0, speed = 36.0 / 3600.0;
+  const double inc = 60.0 * PI / 180, azi = 45.0 * PI / 180;
+  bn_nav nav;
+  bn_nav_cfg cfg = bn_nav_cfg_default((bn_real)rate);
+  bn_nav_state x0;
+  bn_real C[3][3], v0[3] = {0, 0, 0}, a_b[3] = {0, 0, -1}, x_t[3] = {-1, 0, 0}, y_t[3] = {0, 1, 0};
+  double t_l[3], v[3], M, N, md_prev = 0.0, lat = lat0, h = h0, lon = lon0, d[3], s2 = 0.0;
+  unsigned long lcg = 12345u;
+  long k, n = (long)(T * rate);
+  int i, j;
+  bn_real Mr, Nr;
+  bn_euler_to_dcm((bn_real)inc, BN_R(0.0), (bn_real)azi, C);
+  check_true("depth run: the tool's x axis is horizontal (lateral), y in the hole's vertical plane",
+             fabs((double)C[2][0]) < 1e-6);
+  for (i = 0; i < 3; ++i) t_l[i] = -(double)C[i][2];
+  for (i = 0; i < 3; ++i) v[i] = speed * t_l[i];
+  bn_earth_radii(E, (bn_real)lat0, &Mr, &Nr);
+  M = (double)Mr;
+  N = (double)Nr;
+  cfg.zupt_on = 0;
+  if (!as_speed) {
+    cfg.ekf.along_hole = 1;
+    for (i = 0; i < 3; ++i) cfg.ekf.tool_axis_b[i] = a_b[i];
+  }
+  cfg.ekf.hole_line = (uint8_t)hole_line;
+  bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)inc, BN_R(0.0), (bn_real)azi);
+  bn_nav_state_set_position(&x0, lat0, lon0, h0);
+  for (i = 0; i < 3; ++i) x0.v_l[i] = (bn_real)v[i];
+  bn_nav_init(&nav, &cfg, &x0);
+  for (k = 0; k <= n; ++k) {
+    double tm = (double)k * dt, md;
+    if (k > 0) {
+      double tmid = tm - 0.5 * dt, latm = lat0 + v[1] * tmid / (M + h0), hm = h0 + v[2] * tmid;
+      bn_sample s;
+      hole_sample((const bn_real(*)[3])C, v, latm, hm, M, N, dt, &s);
+      lon += v[0] * dt / ((N + hm) * cos(latm));
+      bn_nav_step(&nav, &s);
+      if (nav.since_predict == 0) {
+        bn_nav_aid_borehole(&nav, x_t, y_t, NULL, BN_R(0.005));
+        if (hole_line) bn_nav_aid_hole_line(&nav, NULL, BN_R(0.01));
+      }
+    }
+    if (k % 100 != 0) continue;
+    /* a reading every 10 s: uniform on +-sqrt(3) sr (1-sigma sr) */
+    lcg = (lcg * 1103515245u + 12345u) & 0x7fffffffu;
+    md = speed * tm + sr * sqrt(3.0) * (2.0 * (double)lcg / 2147483647.0 - 1.0);
+    if (!as_speed)
+      bn_nav_aid_depth(&nav, md, (bn_real)sr);
+    else if (k > 0)
+      bn_nav_aid_axial_speed(&nav, a_b, (bn_real)((md - md_prev) / 10.0),
+                             (bn_real)(sqrt(2.0) * sr / 10.0));
+    md_prev = md;
+  }
+  lat = lat0 + v[1] * T / (M + h0);
+  h = h0 + v[2] * T;
+  d[0] = (bn_nav_state_lon(&nav.mech.x) - lon) * (N + h) * cos(lat);
+  d[1] = (bn_nav_state_lat(&nav.mech.x) - lat) * (M + h);
+  d[2] = bn_nav_state_h(&nav.mech.x) - h;
+  *err_along = d[0] * t_l[0] + d[1] * t_l[1] + d[2] * t_l[2];
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) s2 += t_l[i] * (double)nav.ekf.P[BN_EKF_POS + i][BN_EKF_POS + j] * t_l[j];
+  *sig_along = sqrt(s2);
+  /* across the hole: the tool's x and y axes in l */
+  for (k = 0; k < 2; ++k) {
+    double e_l[3];
+    for (i = 0; i < 3; ++i) e_l[i] = (double)C[i][k];
+    err_cross[k] = d[0] * e_l[0] + d[1] * e_l[1] + d[2] * e_l[2];
+    s2 = 0.0;
+    for (i = 0; i < 3; ++i)
+      for (j = 0; j < 3; ++j) s2 += e_l[i] * (double)nav.ekf.P[BN_EKF_POS + i][BN_EKF_POS + j] * e_l[j];
+    sig_cross[k] = sqrt(s2);
+  }
+}
+
+static void test_depth_distance(void)
+{
+  double e, sg, e2, sg2, e3, sg3, ec[2], sc[2], ec2[2], sc2[2], ec3[2], sc3[2];
+  int k;
+  depth_run(0, 0, 0.02, &e, &sg, ec, sc);
+  depth_run(1, 0, 0.02, &e2, &sg2, ec2, sc2);
+  depth_run(0, 1, 0.02, &e3, &sg3, ec3, sc3);
+  printf("depth: along-hole error %.4f m, sigma %.4f m as the distance; %.4f m, sigma %.4f m as "
+         "window speeds\n", e, sg, e2, sg2);
+  check_near("depth as distance: along-hole sigma at most a reading's plus the datum's (m)", sg,
+             0.0, 0.02 + sqrt(0.01 * 0.01 + 0.02 * 0.02), 0.0);
+  check_true("depth as distance: the actual error within 3 sigma", fabs(e) < 3.0 * sg);
+  check_true("depth as window speeds (contrast): the sigma random-walks past 0.2 m", sg2 > 0.2);
+  printf("across the hole (tool x, y): errors %.4f %.4f m, sigmas %.4f %.4f m with the borehole "
+         "constraint; %.4f %.4f m, sigmas %.4f %.4f m with the hole line too\n", ec[0], ec[1],
+         sc[0], sc[1], ec3[0], ec3[1], sc3[0], sc3[1]);
+  for (k = 0; k < 2; ++k) {
+    char lab[96];
+    snprintf(lab, sizeof lab, "cross-track error %d within 3 sigma, with the hole line", k);
+    check_true(lab, fabs(ec3[k]) < 3.0 * sc3[k]);
+    snprintf(lab, sizeof lab, "cross-track error %d within 3 sigma, borehole velocity only", k);
+    check_true(lab, fabs(ec[k]) < 3.0 * sc[k]);
+  }
+  /* tool y (in the vertical plane of the hole): bounded by the datum's
+   * 1 cm and a reading's 1 cm as the along-hole sigma is (Cauchy-Schwarz) */
+  check_near("hole line: sigma across the hole in its vertical plane (m)", sc3[1], 0.0,
+             0.01 + sqrt(0.01 * 0.01 + 0.01 * 0.01), 0.0);
+  check_true("borehole velocity only (contrast): that sigma random-walks past 3x",
+             sc[1] > 3.0 * sc3[1]);
+  /* tool x (horizontal): the heading error times the departure; no aid
+   * here observes heading, and the hole line must not pretend to */
+  check_true("hole line: the lateral (heading) sigma keeps at least 80 % of itself",
+             sc3[0] > 0.8 * sc[0]);
+  check_near("hole line: the along-hole sigma as without it (m)", sg3, 0.0,
+             0.02 + sqrt(0.01 * 0.01 + 0.02 * 0.02), 0.0);
 }
 
 static void test_axial_no_attitude_info(void)
@@ -236,5 +389,6 @@ int main(void)
   test_inclined_hole();
   test_axial_no_attitude_info();
   test_borehole_bad_lever();
+  test_depth_distance();
   return check_failures();
 }

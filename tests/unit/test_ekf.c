@@ -25,6 +25,18 @@
  *     (bn_ekf.h, "The attitude correction and the accelerometer errors").
  *  6. The accelerometer scale block of F has no column for a body axis
  *     whose specific force is within 3 sigma of the attitude error's g phi.
+ *  7. The along-hole states (bn_ekf.h, "The along-hole states"): the
+ *     distance integrates the speed along the tool axis exactly; one
+ *     prediction gives the distance the covariance of T a_l . dv; and the
+ *     depth readings' updates are the batch least squares of a distance
+ *     offset and a depth scale (2 x 2 information form, closed form).
+ *  8. The hole-line states (bn_ekf.h, "The hole-line states"): the state
+ *     count and the index of each optional block; the excursion integrates
+ *     the velocity across the tool axis exactly; one prediction gives it
+ *     the covariance (I - a a^T) T P_vv with the velocity and leaves a
+ *     heading error of a tool moving along its axis (dv = v x phi, phi
+ *     along up) out of it (a heading error turns v and the axis together);
+ *     a reading is the scalar Kalman update per axis.
  */
 #include <math.h>
 #include <stdio.h>
@@ -393,6 +405,277 @@ static void test_scale_column_threshold(void)
   check_near("scale columns, 0.1 deg: inside the threshold, none", col[0] + col[1], 0.0, tol, 0.0);
 }
 
+/* 7. The along-hole states. A tool pitched 20 deg, azimuth 60 deg, its z
+ *    axis the hole's, moving at 0.05 m/s along it: 100 s at 10 Hz add 5 m
+ *    to the distance.  With P_vv = sigma_v^2 I (and a tilt of 1e-6 rad, so
+ *    that [f x] phi stays out), one 0.1 s prediction gives Cov(ds, dv) =
+ *    T s2 a_l and Var(ds) = sigma_r^2 + T^2 s2 (|a_l| = 1), s2 = sigma_v^2
+ *    + VRW^2 T / 2 (the trapezoid's half of the interval's noise).
+ *    Then readings md_i = md_0 + (1 + k) d_i + e_i at distances d_i with
+ *    no prediction between them: ds and dk are constants, and the
+ *    sequential updates must equal the batch solution with the prior,
+ *    P = (P0^-1 + H^T H / R)^-1, x = P H^T z / R, H rows [1, D_i]. */
+static void test_along_hole(void)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double d2r = PI / 180.0, T = 0.1, sv = 0.01, sr = 0.02, ks = 1e-3;
+  const double tol = BN_REAL_IS_FLOAT ? 1e-5 : 1e-12;
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {0, 0, 0}, C[3][3], q[4], a_l[3];
+  bn_sample s;
+  double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0}, q2;
+  int i, k;
+  check_true("along-hole: start without the states is refused",
+             (bn_ekf_init(&f, &c), bn_ekf_along_hole_start(&f, 10.0, BN_R(0.02)) == BN_E_STATE));
+  c.along_hole = 2;
+  c.md_scale_sigma = (bn_real)ks;
+  c.tool_axis_b[0] = c.tool_axis_b[1] = BN_R(0.0);
+  c.tool_axis_b[2] = BN_R(1.0);
+  c.p0_vel_mps[0] = c.p0_vel_mps[1] = c.p0_vel_mps[2] = (bn_real)sv;
+  c.p0_att_rad[0] = c.p0_att_rad[1] = c.p0_att_rad[2] = BN_R(1e-6);
+  c.p0_ba_scale = BN_R(1e-3);
+  check_true("along-hole: init with 2 states", bn_ekf_init(&f, &c) == BN_OK && f.n == 17 && f.i_ah == 15);
+  check_true("along-hole: an update before the start is refused",
+             bn_ekf_update_along_hole(&f, 10.0, BN_R(0.02), NULL) == BN_E_STATE);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(20.0 * d2r), 0,
+                   (bn_real)(60.0 * d2r));
+  bn_nav_state_attitude(&x, q);
+  bn_q_to_dcm(q, C);
+  for (i = 0; i < 3; ++i) {
+    a_l[i] = C[i][2];
+    x.v_l[i] = BN_R(0.05) * a_l[i];
+  }
+  check_true("along-hole: start", bn_ekf_along_hole_start(&f, 100.0, (bn_real)sr) == BN_OK);
+  /* the readings of a still tool: f = gravity only (the state does not move) */
+  reading((const bn_real(*)[3])C, g, 0.1, z3, z3, &s);
+  for (k = 0; k < 1000; ++k) bn_ekf_accumulate(&f, &x, E, &s);
+  check_near("along-hole: distance after 100 s at 0.05 m/s (m)", bn_ekf_along_hole(&f), 105.0,
+             BN_REAL_IS_FLOAT ? 1e-4 : 1e-10, 0.0);
+  {
+    bn_ekf_accum zero = {0};
+    f.acc = zero;
+  }
+  bn_ekf_accumulate(&f, &x, E, &s);
+  bn_ekf_predict(&f, &x, E);
+  /* the velocity noise enters by the trapezoid rule: W = P + Qd/2 */
+  q2 = (double)c.vrw_mps_rts[0] * (double)c.vrw_mps_rts[0] * T / 2.0;
+  for (i = 0; i < 3; ++i) {
+    char lab[96];
+    snprintf(lab, sizeof lab, "along-hole: Cov(ds, dv_%d) = T sigma_v^2 a_l (m^2/s)", i);
+    /* relative 5e-5: the velocity's own transition turns it by the
+     * Coriolis rate, |2 w_ie| T = 1.5e-5 over the interval */
+    check_near(lab, (double)f.P[15][BN_EKF_VEL + i], T * (sv * sv + q2) * (double)a_l[i], 0.0,
+               5e-5);
+  }
+  check_near("along-hole: Var(ds) = sigma_r^2 + T^2 sigma_v^2 (m^2)", (double)f.P[15][15],
+             sr * sr + T * T * (sv * sv + q2), 0.0, BN_REAL_IS_FLOAT ? 1e-5 : 1e-9);
+  check_near("along-hole: Var(dk) untouched", (double)f.P[16][16], ks * ks, 0.0, tol);
+  {
+    /* the batch solution over [ds, dk] from their prior after the
+     * prediction (they are uncorrelated with each other: dk has no
+     * dynamics and ds started fresh) */
+    static const double d[5] = {10.0, 25.0, 40.0, 70.0, 100.0};
+    static const double e[5] = {0.013, -0.021, 0.004, 0.017, -0.009};
+    const double k_true = 6e-4;
+    double A[2][2], b[2] = {0, 0}, det, Pb[2][2], xb[2];
+    double md0 = 100.0, s_start = bn_ekf_along_hole(&f);
+    A[0][0] = 1.0 / (double)f.P[15][15];
+    A[1][1] = 1.0 / (ks * ks);
+    A[0][1] = A[1][0] = 0.0;
+    for (i = 0; i < 5; ++i) {
+      bn_ekf_innov inf;
+      double md = md0 + (1.0 + k_true) * d[i] + e[i], D = md - md0;
+      double z = (s_start + d[i]) - md; /* the innovation at k_est = 0 */
+      A[0][0] += 1.0 / (sr * sr);
+      A[0][1] += D / (sr * sr);
+      A[1][1] += D * D / (sr * sr);
+      b[0] += z / (sr * sr);
+      b[1] += D * z / (sr * sr);
+      /* the tool moves d[i] along the axis: the state's distance follows */
+      f.acc.ah_dt += (bn_real)(d[i] - (i ? d[i - 1] : 0.0));
+      check_true("along-hole: reading accepted",
+                 bn_ekf_update_along_hole(&f, md, (bn_real)sr, &inf) == BN_OK);
+      bn_ekf_feedback(&f, &x, E);
+    }
+    A[1][0] = A[0][1];
+    det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    Pb[0][0] = A[1][1] / det;
+    Pb[1][1] = A[0][0] / det;
+    Pb[0][1] = -A[0][1] / det;
+    xb[0] = Pb[0][0] * b[0] + Pb[0][1] * b[1];
+    xb[1] = Pb[0][1] * b[0] + Pb[1][1] * b[1];
+    check_near("along-hole: Var(ds) = the batch (m^2)", (double)f.P[15][15], Pb[0][0], 0.0,
+               BN_REAL_IS_FLOAT ? 1e-3 : 1e-9);
+    check_near("along-hole: Var(dk) = the batch", (double)f.P[16][16], Pb[1][1], 0.0,
+               BN_REAL_IS_FLOAT ? 1e-3 : 1e-9);
+    check_near("along-hole: Cov(ds, dk) = the batch (m)", (double)f.P[15][16], Pb[0][1], 0.0,
+               BN_REAL_IS_FLOAT ? 1e-3 : 1e-9);
+    /* the batch estimates the errors (estimate minus truth) of the prior
+     * estimates k = 0 and s = s_start + d: feedback subtracts them */
+    check_near("along-hole: scale estimate = the batch", (double)f.k_md, -xb[1], 1e-12,
+               BN_REAL_IS_FLOAT ? 1e-3 : 1e-9);
+    check_near("along-hole: distance correction = the batch (m)",
+               bn_ekf_along_hole(&f) - (s_start + d[4]), -xb[0], 1e-12,
+               BN_REAL_IS_FLOAT ? 1e-3 : 1e-9);
+  }
+  check_true("along-hole: P healthy", bn_ekf_health(&f, &x) == 0);
+}
+
+/* 8. The hole-line states: moving at u along the unit axis a_l plus w
+ *    across it (unit p, a . p = 0) for 100 s, q = q0 + w p 100 s.  One
+ *    prediction of T from a fresh start with P_vv = sigma_v^2 I and no
+ *    velocity-excursion correlation: Cov(dq, dv) = (I - a a^T) (T s2 +
+ *    T^3 sigma_ba^2 / 2) (s2 = sigma_v^2 + VRW^2 T / 2, the trapezoid's
+ *    half of the interval's noise, as in case 7; the second term is the
+ *    accelerometer bias's, through Phi's second order -C T^2 / 2 from
+ *    the bias to dq, isotropic for equal axis sigmas).  A heading error phi_U with dv = v x phi in the
+ *    error state, v = u a: d(dq) = (I - a a^T)(v x phi) - u (a x phi) = 0;
+ *    the propagated dq must be zero to 1e-4 of u T phi (what is left is
+ *    the second-order Coriolis and transport-rate terms of Phi), while a
+ *    tilt error of the same size moves it by (I - a a^T) (g e_U x phi)
+ *    T^2 / 2 (the velocity it makes over the interval; the -u T a x phi
+ *    term cancels the initial dv's u T a x phi, as for the heading). */
+static void test_hole_line(void)
+{
+  const bn_earth *E = bn_earth_wgs84();
+  const double d2r = PI / 180.0, T = 0.1, sv = 0.01, s0 = 0.02, u = 0.05, w = 0.003;
+  bn_ekf f;
+  bn_ekf_cfg c = bn_ekf_cfg_default();
+  bn_nav_state x;
+  bn_real v0[3] = {0, 0, 0}, C[3][3], qa[4], a_l[3], p_l[3], q[3], q0[3] = {BN_R(0.01), 0, 0};
+  bn_sample s;
+  double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0}, q2;
+  const double sba = (double)c.ba_sigma_mps2[0];
+  int i, j, k;
+  bn_ekf_init(&f, &c);
+  check_true("hole-line: start without the states is refused",
+             bn_ekf_hole_line_start(&f, NULL, BN_R(0.01)) == BN_E_STATE);
+  c.hole_line = 1;
+  check_true("hole-line: 15 + 3 states, last", bn_ekf_init(&f, &c) == BN_OK && f.n == 18 && f.i_hl == 15);
+  c.along_hole = 1;
+  check_true("hole-line: 15 + 1 + 3 states", bn_ekf_init(&f, &c) == BN_OK && f.n == 19 &&
+                                                f.i_ah == 15 && f.i_hl == 16);
+  c.along_hole = 2;
+  c.md_scale_sigma = BN_R(1e-3);
+  c.scale_states = 1;
+  check_true("hole-line: all optional states: 21 + 2 + 3 = BN_EKF_NMAX",
+             bn_ekf_init(&f, &c) == BN_OK && f.n == BN_EKF_NMAX && f.i_ah == 21 && f.i_hl == 23);
+  c.hole_line = 2;
+  check_true("hole-line: cfg.hole_line 2 refused", bn_ekf_init(&f, &c) == BN_E_ARG);
+  c.hole_line = 1;
+  c.along_hole = 0;
+  c.scale_states = 0;
+  c.tool_axis_b[0] = c.tool_axis_b[1] = BN_R(0.0);
+  c.tool_axis_b[2] = BN_R(1.0);
+  c.p0_vel_mps[0] = c.p0_vel_mps[1] = c.p0_vel_mps[2] = (bn_real)sv;
+  c.p0_att_rad[0] = c.p0_att_rad[1] = c.p0_att_rad[2] = BN_R(1e-6);
+  bn_ekf_init(&f, &c);
+  check_true("hole-line: an update before the start is refused",
+             bn_ekf_update_hole_line(&f, NULL, BN_R(0.01), NULL) == BN_E_STATE);
+  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(20.0 * d2r), 0,
+                   (bn_real)(60.0 * d2r));
+  bn_nav_state_attitude(&x, qa);
+  bn_q_to_dcm(qa, C);
+  for (i = 0; i < 3; ++i) {
+    a_l[i] = C[i][2];
+    p_l[i] = C[i][1]; /* body y: across the axis */
+    x.v_l[i] = (bn_real)(u * (double)a_l[i] + w * (double)p_l[i]);
+  }
+  check_true("hole-line: start", bn_ekf_hole_line_start(&f, q0, (bn_real)s0) == BN_OK);
+  reading((const bn_real(*)[3])C, g, 0.1, z3, z3, &s); /* a still tool's readings */
+  for (k = 0; k < 1000; ++k) bn_ekf_accumulate(&f, &x, E, &s);
+  bn_ekf_hole_line(&f, q);
+  for (i = 0; i < 3; ++i) {
+    char lab[80];
+    snprintf(lab, sizeof lab, "hole-line: q_%d after 100 s at 3 mm/s across (m)", i);
+    check_near(lab, (double)q[i], (double)q0[i] + w * 100.0 * (double)p_l[i],
+               BN_REAL_IS_FLOAT ? 1e-5 : 1e-12, 0.0);
+  }
+  /* one prediction from a fresh start, the tool moving along its axis */
+  for (i = 0; i < 3; ++i) x.v_l[i] = (bn_real)(u * (double)a_l[i]);
+  bn_ekf_init(&f, &c);
+  bn_ekf_hole_line_start(&f, NULL, (bn_real)s0);
+  bn_ekf_accumulate(&f, &x, E, &s);
+  bn_ekf_predict(&f, &x, E);
+  q2 = (double)c.vrw_mps_rts[0] * (double)c.vrw_mps_rts[0] * T / 2.0;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j) {
+      char lab[96];
+      double want = ((i == j ? 1.0 : 0.0) - (double)a_l[i] * (double)a_l[j]) *
+                    (T * (sv * sv + q2) + T * T * T * sba * sba / 2.0);
+      snprintf(lab, sizeof lab, "hole-line: Cov(dq_%d, dv_%d) = ((I - a a^T) T s2)_%d%d (m^2/s)", i,
+               j, i, j);
+      /* absolute 5e-5 of T s2: the Coriolis turn of the velocity, case 7 */
+      check_near(lab, (double)f.P[15 + i][BN_EKF_VEL + j], want, 5e-5 * T * (sv * sv + q2), 0.0);
+    }
+  {
+    /* a heading error (phi along up) with the velocity it makes, and a
+     * tilt error of the same size for contrast */
+    const double ph = 1e-3;
+    bn_real vv[3], ph3[3] = {0, 0, (bn_real)ph}, dvv[3];
+    double dq_h = 0.0, dq_t = 0.0, want_t[3], ad = 0.0;
+    for (k = 0; k < 2; ++k) {
+      bn_ekf_init(&f, &c);
+      bn_ekf_hole_line_start(&f, NULL, (bn_real)s0);
+      for (i = 0; i < 3; ++i) {
+        vv[i] = x.v_l[i];
+        ph3[i] = (bn_real)((i == (k ? 0 : 2)) ? ph : 0.0);
+      }
+      bn_v3_cross(vv, ph3, dvv);
+      for (i = 0; i < 3; ++i) {
+        f.x[BN_EKF_VEL + i] = dvv[i];
+        f.x[BN_EKF_ATT + i] = ph3[i];
+      }
+      bn_ekf_accumulate(&f, &x, E, &s);
+      bn_ekf_predict(&f, &x, E);
+      for (i = 0; i < 3; ++i) {
+        double d = fabs((double)f.x[15 + i]);
+        if (k == 0 && d > dq_h) dq_h = d;
+      }
+    }
+    /* the tilt's (k = 1, phi east): e_U x e_E = e_N */
+    for (i = 0; i < 3; ++i) ad += (double)a_l[i] * (i == 1 ? 1.0 : 0.0);
+    for (i = 0; i < 3; ++i) {
+      want_t[i] = g * T * T * ph / 2.0 * ((i == 1 ? 1.0 : 0.0) - ad * (double)a_l[i]);
+      dq_t = fmax(dq_t, fabs((double)f.x[15 + i] - want_t[i]));
+    }
+    printf("hole-line: one prediction's dq from a 1 mrad heading error %.3g m (u T phi = %.3g m); "
+           "from a tilt error off the closed form by %.3g m (g T^2 phi / 2 = %.3g m)\n", dq_h,
+           u * T * ph, dq_t, g * T * T * ph / 2.0);
+    check_near("hole-line: a heading error leaves the excursion alone (m)", dq_h, 0.0,
+               1e-4 * u * T * ph, 0.0);
+    /* 1e-4 of it: Phi's other second-order terms (Coriolis on dv; measured 2e-7) */
+    check_near("hole-line: a tilt error moves it by (I - a a^T)(g e_U x phi) T^2 / 2 (m)", dq_t,
+               0.0, 1e-4 * g * T * T * ph / 2.0, 0.0);
+  }
+  {
+    /* a reading: per axis the scalar Kalman update (no prediction yet:
+     * the three excursion errors are uncorrelated, sigma s0 each) */
+    const bn_real qm[3] = {BN_R(0.004), BN_R(-0.002), BN_R(0.001)};
+    const double R = 0.01 * 0.01, P0 = s0 * s0;
+    bn_ekf_innov inf[3];
+    bn_ekf_init(&f, &c);
+    bn_ekf_hole_line_start(&f, NULL, (bn_real)s0);
+    check_true("hole-line: reading accepted", bn_ekf_update_hole_line(&f, qm, BN_R(0.01), inf) == BN_OK);
+    for (i = 0; i < 3; ++i) {
+      char lab[80];
+      snprintf(lab, sizeof lab, "hole-line: Var(dq_%d) = P R / (P + R) (m^2)", i);
+      check_near(lab, (double)f.P[15 + i][15 + i], P0 * R / (P0 + R), 0.0,
+                 BN_REAL_IS_FLOAT ? 1e-5 : 1e-12);
+      snprintf(lab, sizeof lab, "hole-line: dq_%d = K (q - q_meas) (m)", i);
+      check_near(lab, (double)f.x[15 + i], P0 / (P0 + R) * -(double)qm[i], 0.0,
+                 BN_REAL_IS_FLOAT ? 1e-5 : 1e-12);
+    }
+    bn_ekf_feedback(&f, &x, E);
+    bn_ekf_hole_line(&f, q);
+    check_near("hole-line: feedback moves q toward the reading (m)", (double)q[0],
+               (double)qm[0] * P0 / (P0 + R), 1e-9, BN_REAL_IS_FLOAT ? 1e-5 : 1e-9);
+  }
+  check_true("hole-line: P healthy", bn_ekf_health(&f, &x) == 0);
+}
+
 int main(void)
 {
   test_zupt_closed_form();
@@ -402,5 +685,7 @@ int main(void)
   test_feedback_keeps_accel_knowledge(0);
   test_feedback_keeps_accel_knowledge(1);
   test_scale_column_threshold();
+  test_along_hole();
+  test_hole_line();
   return check_failures();
 }
