@@ -111,16 +111,19 @@ const char *const kHelp =
     "  --predict-rate HZ   filter prediction rate (Hz), default 10\n"
     "Drilling aids and survey output (docs/drilling.md):\n"
     "  --depth FILE        depth log CSV t_s,md_m (the sensor's measured depth):\n"
-    "                      the along-hole speed between its rows aids the filter\n"
+    "                      its readings aid the filter's along-hole distance\n"
     "  --depth-sigma M     1-sigma of one depth reading (m), default 0.02\n"
     "  --depth-scale-ppm P 1-sigma of the depth scale error (ppm), default 0\n"
     "  --depth-still-m M   with --zupt auto, no ZUPT while the depth changes by more\n"
     "                      than M (m) within 1 s either side, default 0.002\n"
-    "  --depth-window S    the along-hole speed is measured over at least S s of\n"
-    "                      depth rows (s), default 10\n"
+    "  --depth-window S    one depth reading per S s of depth rows (readings closer\n"
+    "                      together share their errors), default 10\n"
     "  --borehole SIGMA    the borehole constraint: no velocity across the tool\n"
     "                      axis, 1-sigma SIGMA (m/s) for vibration and hole\n"
     "                      clearance, at every prediction\n"
+    "  --hole-line M       the borehole constraint as position: the sensor stays\n"
+    "                      within M (m, 1-sigma) of the line its own tool axis\n"
+    "                      traces; one update a second (docs/drilling.md)\n"
     "  --lever-arm X,Y,Z   the sensor's offset from the spin axis (m, body axes),\n"
     "                      at most 1 m long\n"
     "  --stations auto|FILE  survey stations: one per stationary period (auto),\n"
@@ -203,12 +206,14 @@ struct options {
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
+  double hole_line_m = 0.0;
   double depth_window_s = 10.0, depth_still_m = 0.002;
   double lever[3] = {0, 0, 0}, min_station_s = 10.0;
   tie_on tie;
   bool filter() const
   {
-    return zupt != "off" || !height_aid.empty() || !depth.empty() || borehole_sigma > 0.0;
+    return zupt != "off" || !height_aid.empty() || !depth.empty() || borehole_sigma > 0.0 ||
+           hole_line_m > 0.0;
   }
 };
 
@@ -341,6 +346,8 @@ int parse_options(int argc, char **argv, options &o)
       ok = value(v) && number_in(a, v, 0, true, 3600, false, "s", o.depth_window_s, err);
     } else if (a == "--depth-scale-ppm") {
       ok = value(v) && number_in(a, v, 0, false, 1e5, false, "ppm", o.depth_scale_ppm, err);
+    } else if (a == "--hole-line") {
+      ok = value(v) && number_in(a, v, 0, true, 10, false, "m", o.hole_line_m, err);
     } else if (a == "--borehole") {
       ok = value(v) && number_in(a, v, 0, true, 10, false, "m/s", o.borehole_sigma, err);
     } else if (a == "--lever-arm") {
@@ -882,6 +889,15 @@ int cmd_replay(int argc, char **argv)
   }
 
   if (o.fe.align_seconds > 0) bn_dcm_to_q(C_align, x0.q_b2l);  // replaces --attitude
+  if (!o.depth.empty()) {
+    // measured depth as the along-hole distance (bn_ekf.h, "The along-hole
+    // states"): one state, two with a depth scale error
+    ncfg.ekf.along_hole = o.depth_scale_ppm > 0.0 ? 2 : 1;
+    ncfg.ekf.md_scale_sigma = static_cast<bn_real>(o.depth_scale_ppm * 1e-6);
+  }
+  // the borehole constraint as position (bn_ekf.h, "The hole-line states")
+  if (o.hole_line_m > 0.0) ncfg.ekf.hole_line = 1;
+  for (int i = 0; i < 3; ++i) ncfg.ekf.tool_axis_b[i] = a_b[i];
   bn_nav nav;
   bn_status st = bn_nav_init(&nav, &ncfg, &x0);
   if (st != BN_OK) {
@@ -975,15 +991,8 @@ int cmd_replay(int argc, char **argv)
   builder.min_epochs = static_cast<std::size_t>(std::ceil(o.min_station_s * o.rate_hz / ncfg.predict_n));
   std::size_t next_station = 0;
   double f_acc[3] = {0, 0, 0}, w_acc[3] = {0, 0, 0}, dt_acc = 0;
-  double axial_int = 0, axial_int_t0 = 0;  // integral of the INS speed along the tool axis
-  double win_T = 0, win_dmd = 0, win_int0 = 0;  // the depth window being gathered
-  auto axial_now = [&]() -> double {
-    bn_real q[4], C[3][3], t[3];
-    bn_nav_state_attitude(&nav.mech.x, q);
-    bn_q_to_dcm(q, C);
-    bn_m3_mulv(C, a_b, t);
-    return static_cast<double>(bn_v3_dot(t, nav.mech.x.v_l));
-  };
+  double win_T = 0;  // depth-log time since the last depth update
+  double t_hole_line = 0;  // time of the last hole-line update
   auto emit = [&](const nav_row &rw) -> bool {
     if (post) return spool.put(rw);
     rows.make(rw, o.filter(), row);
@@ -1062,7 +1071,6 @@ int cmd_replay(int argc, char **argv)
     const std::uint32_t guarded = nav.guard.n_samples;
     st = bn_nav_step(&nav, &rec.s);
     if (nav.flags & BN_NAV_VIBRATING) ++n_vib;
-    if (!o.depth.empty()) axial_int += axial_now() * static_cast<double>(rec.s.dt_s);
     if (st < 0 && nav.guard.n_samples == guarded) {  // the guard refused the sample
       std::fprintf(stderr, "%s:%ld: %s\n", reader.name().c_str(), rec.line_no,
                    guard_refusal(st, rec.dt_s, rec.s, nav.guard.cfg).c_str());
@@ -1085,29 +1093,34 @@ int cmd_replay(int argc, char **argv)
       }
     }
     if (!o.depth.empty()) {
-      // along-hole speed: dMD/dt over a window of depth intervals (at least
-      // --depth-window s: the depth error enters once per window, so a
-      // longer window measures the speed better), moved to this instant
-      // with the INS's own change of speed within the window
-      double t0, t1, dmd;
+      // measured depth as the along-hole distance: the reading at this
+      // sample (linear between rows), at the first depth row and then once
+      // the log has covered --depth-window s since the last update (one
+      // reading per window: readings closer together share their errors)
+      double t0, t1, dmd, md;
+      bool due = nav.ekf.ah_started == 0;
       while (depth.next_interval(rec.t_s, t0, t1, dmd)) {
-        if (win_T == 0.0) win_int0 = axial_int_t0;
         win_T += t1 - t0;
-        win_dmd += dmd;
-        axial_int_t0 = axial_int;
-        if (win_T < o.depth_window_s) continue;
-        double ins_mean = (axial_int - win_int0) / win_T;
-        double v_meas = win_dmd / win_T + (axial_now() - ins_mean);
-        double sd = o.depth_scale_ppm * 1e-6 * std::fabs(win_dmd);
-        double sig = std::sqrt(2.0 * o.depth_sigma * o.depth_sigma + sd * sd) / win_T;
-        win_T = win_dmd = 0.0;
-        bn_status as = bn_nav_aid_axial_speed(&nav, a_b, static_cast<bn_real>(v_meas),
-                                              static_cast<bn_real>(sig));
+        if (win_T >= o.depth_window_s) due = true;
+      }
+      if (due && depth.md_at(rec.t_s, md)) {
+        win_T = 0.0;
+        bn_status as = bn_nav_aid_depth(&nav, md, static_cast<bn_real>(o.depth_sigma));
         if (as < 0) {
           std::fprintf(stderr, "%s:%ld: depth update failed at t_s = %.6f (%s)\n",
                        reader.name().c_str(), rec.line_no, rec.t_s, status_name(as));
           return fail(EXIT_NAV);
         }
+      }
+    }
+    if (ncfg.filter && nav.since_predict == 0 && o.hole_line_m > 0.0 &&
+        (nav.ekf.hl_started == 0 || rec.t_s - t_hole_line >= 1.0 - 1e-9)) {
+      t_hole_line = rec.t_s;
+      bn_status hs = bn_nav_aid_hole_line(&nav, lever, static_cast<bn_real>(o.hole_line_m));
+      if (hs < 0) {
+        std::fprintf(stderr, "%s:%ld: hole-line update failed at t_s = %.6f (%s)\n",
+                     reader.name().c_str(), rec.line_no, rec.t_s, status_name(hs));
+        return fail(EXIT_NAV);
       }
     }
     if (ncfg.filter && nav.since_predict == 0 && o.borehole_sigma > 0.0) {
@@ -1265,12 +1278,12 @@ int cmd_replay(int argc, char **argv)
   if (o.filter())
     std::fprintf(stderr,
                  "borenav replay: filter: %u predictions, %u ZUPT epochs, %u ZARU, %u height "
-                 "updates, %u depth, %u borehole, %u scalar updates rejected by their gate, "
+                 "updates, %u depth, %u borehole, %u hole-line, %u scalar updates rejected by their gate, "
                  "%u velocity resets, %u samples vibrating\n",
                  static_cast<unsigned>(nav.ekf.n_predict), static_cast<unsigned>(nav.n_zupt),
                  static_cast<unsigned>(nav.n_zaru), static_cast<unsigned>(nav.n_height),
                  static_cast<unsigned>(nav.n_axial), static_cast<unsigned>(nav.n_borehole),
-                 static_cast<unsigned>(nav.ekf.n_reject), static_cast<unsigned>(nav.n_resets),
+                 static_cast<unsigned>(nav.n_hole_line), static_cast<unsigned>(nav.ekf.n_reject), static_cast<unsigned>(nav.n_resets),
                  static_cast<unsigned>(n_vib));
   if (o.filter() && nav.n_lost)
     std::fprintf(stderr,

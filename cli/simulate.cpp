@@ -15,6 +15,7 @@
 #include "imu_conditions.h"
 #include "imu_model.h"
 #include "option_check.h"
+#include "rng.h"
 #include "scenario.h"
 #include "sim_sensor.h"
 #include "table_io.h"
@@ -24,6 +25,9 @@ namespace bn {
 namespace {
 
 const double kPi = 3.14159265358979323846, kDeg = kPi / 180.0;
+// the depth log's error stream of rng(seed, stream): apart from the IMU
+// model's (100 * triad + term, 900, 901; imu_model.cpp)
+const std::uint64_t kDepthStream = 950;
 
 const char *kUsage =
     "usage: borenav simulate SCENARIO [options]\n"
@@ -61,6 +65,10 @@ const char *kUsage =
     "  --truth-rate HZ     write the truth at this rate instead (divides the log rate)\n"
     "  --depth FILE        depth log CSV t_s,md_m (measured depth of the sensor)\n"
     "  --depth-rate HZ     depth log rate (default 1 Hz, or the log rate if lower)\n"
+    "  --depth-noise M     the depth log's reading error: white, 1-sigma M (m),\n"
+    "                      default 0 (exact readings)\n"
+    "  --depth-scale-ppm P its scale error: drawn once from N(0, P^2) ppm per seed,\n"
+    "                      md = (1 + k) MD + e; default 0\n"
     "A scenario that rotates the tool faster than 10 rpm is written at the sensor\n"
     "rate only: averaging a rotating tool to a lower rate destroys its signal.\n"
     "Exit codes: 0 ok, 1 bad scenario, 2 bad usage, 3 I/O error.\n";
@@ -126,7 +134,7 @@ int cmd_simulate(int argc_in, char **argv_in)
   std::string scen_path, preset, imu = "ideal", log_path, truth_path, depth_path, form;
   std::string cond_path;
   unsigned long long seed = 1;
-  double rate = 0, truth_rate = 0, depth_rate = 0;
+  double rate = 0, truth_rate = 0, depth_rate = 0, depth_noise = 0, depth_scale_ppm = 0;
   bool time_col = false, print = false, print_imu = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -153,12 +161,19 @@ int cmd_simulate(int argc_in, char **argv_in)
       time_col = true;
     } else if (a == "--preset" || a == "--imu" || a == "--seed" || a == "-o" || a == "--rate" ||
                a == "--form" || a == "--truth" || a == "--truth-rate" || a == "--depth" ||
-               a == "--depth-rate" || a == "--conditions") {
+               a == "--depth-rate" || a == "--conditions" || a == "--depth-noise" ||
+               a == "--depth-scale-ppm") {
       if (!(v = val(a.c_str()))) return EXIT_USAGE;
       double x = 0;
       bool num = a == "--rate" || a == "--truth-rate" || a == "--depth-rate";
       std::string nerr;
       if (num && !number_in(a, v, 0, true, 1e5, false, "Hz", x, nerr)) {
+        std::fprintf(stderr, "borenav simulate: %s\n", nerr.c_str());
+        return EXIT_USAGE;
+      }
+      if ((a == "--depth-noise" && !number_in(a, v, 0, false, 100, false, "m", depth_noise, nerr)) ||
+          (a == "--depth-scale-ppm" &&
+           !number_in(a, v, 0, false, 1e5, false, "ppm", depth_scale_ppm, nerr))) {
         std::fprintf(stderr, "borenav simulate: %s\n", nerr.c_str());
         return EXIT_USAGE;
       }
@@ -179,7 +194,7 @@ int cmd_simulate(int argc_in, char **argv_in)
       else if (a == "--truth-rate") truth_rate = x;
       else if (a == "--depth") depth_path = v;
       else if (a == "--conditions") cond_path = v;
-      else depth_rate = x;
+      else if (a == "--depth-rate") depth_rate = x;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       std::fprintf(stderr, "borenav simulate: unknown option '%s' (see --help)\n", a.c_str());
       return EXIT_USAGE;
@@ -378,10 +393,16 @@ int cmd_simulate(int argc_in, char **argv_in)
     }
     return tr.md_m;
   };
+  // the depth log's errors (docs/drilling.md, "The depth error model"): a
+  // stream of their own, so that the IMU's noise does not change with them
+  rng depth_rng(seed, kDepthStream);
+  const double depth_k = depth_scale_ppm > 0.0 ? depth_scale_ppm * 1e-6 * depth_rng.normal() : 0.0;
   auto write_depth = [&](double t) {
     sim::truth tr;
     sn.state(t, tr);
-    const double row[2] = {t, tr.md_m};
+    double md = (1.0 + depth_k) * tr.md_m;
+    if (depth_noise > 0.0) md += depth_noise * depth_rng.normal();
+    const double row[2] = {t, md};
     dw->row(row);
   };
   if (tw) write_truth(0.0);

@@ -21,6 +21,20 @@ station_builder::station_builder(const bn_survey_tool &tool, const tie_on &tie, 
   std::memset(&snap_, 0, sizeof snap_);
 }
 
+void station_builder::take_oldest()
+{
+  const sums &o = recent_.front();
+  for (int i = 0; i < 3; ++i) {
+    fs_[i] += o.f[i];
+    ws_[i] += o.w[i];
+    ins_last_[i] = o.ins[i];
+  }
+  ts_ += o.dt;
+  t_last_ = o.t;
+  snap_ = o.nav;
+  recent_.pop_front();
+}
+
 void station_builder::epoch(double t, bool stationary, const bn_nav &nav, double md,
                             double ins[3], const double fsum[3], const double wsum[3], double dt)
 {
@@ -38,23 +52,16 @@ void station_builder::epoch(double t, bool stationary, const bn_nav &nav, double
     for (int i = 0; i < 3; ++i) {
       e.f[i] = fsum[i];
       e.w[i] = wsum[i];
-      ins_last_[i] = ins[i];
+      e.ins[i] = ins[i];
     }
     e.dt = dt;
+    e.t = t;
+    e.nav = nav;
     recent_.push_back(e);
-    if (recent_.size() > lag_epochs) {  // old enough to be surely stationary
-      const sums &o = recent_.front();
-      for (int i = 0; i < 3; ++i) {
-        fs_[i] += o.f[i];
-        ws_[i] += o.w[i];
-      }
-      ts_ += o.dt;
-      recent_.erase(recent_.begin());
-    }
-    t_last_ = t;
-    snap_ = nav;
+    while (recent_.size() > 1 && recent_.front().t < t - lag_s) take_oldest();  // surely stationary
   } else if (in_) {
     in_ = false;
+    if (ts_ == 0.0 && !recent_.empty()) take_oldest();  // shorter than lag_s
     if (n_in_ >= min_epochs && ts_ > 0.0) close(snap_);
   }
 }

@@ -24,6 +24,7 @@
 #define BN_CLI_STATIONS_H
 
 #include <cstdio>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -63,16 +64,20 @@ class station_builder {
   void finish(double bit_offset_m);
   const std::vector<survey_station> &stations() const { return st_; }
   std::size_t min_epochs = 10;  // shortest stationary period that makes a station
-  // epochs at the end of a stationary period left out of the QC means: the
-  // detector declares motion one or two blocks late, and the onset of a
-  // toolface indexing would leak into the station's mean rate
-  std::size_t lag_epochs = 4;
+  // the end of a stationary period left out of the QC means and of the
+  // station's state (s): the detector declares motion late, and the onset
+  // of a toolface indexing would leak into the station's mean rate, the
+  // onset of the pipe's motion into its position (ZUPTs held it while the
+  // tool began to move: a slow start is seen 2-4 s late, docs/accuracy.md
+  // "Measured depth"); a station shorter than this keeps its first epoch
+  double lag_s = 5.0;
   // a station within this MD of the previous one replaces it (the second
   // position of an indexed station, m)
   double merge_md_m = 0.1;
 
  private:
   void close(const bn_nav &nav);
+  void take_oldest();  // the oldest recent epoch into the sums and the state
   bn_survey_tool tool_;
   tie_on tie_;
   double lat0_;
@@ -80,9 +85,13 @@ class station_builder {
   std::size_t n_in_ = 0;
   double t_last_ = 0, md_last_ = 0, ins_last_[3] = {0, 0, 0};
   double fs_[3] = {0, 0, 0}, ws_[3] = {0, 0, 0}, ts_ = 0;
-  struct sums { double f[3], w[3], dt; };
-  std::vector<sums> recent_;  // the last lag_epochs epochs, not yet in fs_/ws_
-  bn_nav snap_;  // the nav at the last stationary epoch
+  struct sums {
+    double f[3], w[3], dt;
+    double t, ins[3];
+    bn_nav nav;
+  };
+  std::deque<sums> recent_;  // the last lag_s of epochs, not yet in fs_/ws_
+  bn_nav snap_;  // the nav at the last stationary epoch before them
   std::vector<survey_station> st_;
 };
 

@@ -126,23 +126,34 @@ bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
            "accuracy;soak" 1800)
 
 # The stations' Monte Carlo consistency (docs/accuracy.md, "The stations
-# over 30 seeds"): the 300 m single-position well, seeds 1-30, each replayed
-# as above, then station_mc: per station the mean over the runs of each
-# NEES against its two-sided 95 % chi-square band for 30 runs (inc, azi 1
-# dof: [0.560, 1.566]; hor 2 dof: [1.349, 2.777]). Oracle: the simulator's
-# truth and the chi-square distribution (tests/common/chi2.h). Measured:
-# azimuth 1.24-1.34 on all 10 inclined stations (in the band), inclination
-# mean 1.06 (the vertical first station 2.37, above: its error is the tilt's
-# length, which is not Gaussian), horizontal 0.87-2.45 (9 of 11 in the band,
-# the first two below it); before the listing's ellipse took the heading
-# error's second order (cli/stations.h) the horizontal rose to 4.51 at TD,
-# 5 of 11 stations above the band (the along-hole error, -d psi^2 / 2).
-# The TVD is pessimistic (0.15-0.48, every station below the band: the
-# depth aid's reading noise taken as independent from window to window,
-# docs/accuracy.md). Bounds: the azimuth on every inclined station in the
-# band; no more than one station's horizontal NEES above it (the old ellipse
-# had 5); the inclination's mean over the stations below the band's top;
-# the TVD's mean below 1 (a TVD sigma that fell below its error fails).
+# over 30 seeds" and "Measured depth as a distance and the hole line"): the
+# 300 m single-position well, seeds 1-30, each simulated with a depth log of
+# 5 mm white reading error (told to the filter; ZUPT veto at 3 cm: sqrt 2 x
+# 5 mm is the difference of two readings) and replayed as above (measured
+# depth as along-hole distance, borehole constraint and hole line), then
+# station_mc: per station the mean over the runs of each NEES against its
+# two-sided 95 % chi-square band for 30 runs (inc, azi 1 dof: [0.560,
+# 1.566]; hor 2 dof: [1.349, 2.777]). Oracle: the simulator's truth and the
+# chi-square distribution (tests/common/chi2.h). Measured (22 Dec 2026):
+# azimuth 1.19-1.36 on all 10 inclined stations (in the band); inclination
+# mean 1.18 (the vertical stations 2.4-2.5: the tilt's length, not
+# Gaussian); TVD 0.005-0.75, none above the band, half below (the start
+# height is exact while the filter is told 1 cm: the datum's sigma with no
+# error behind it); horizontal 2.0-2.98 on the inclined stations, 9 of 12
+# above the Gaussian band. That is the heading's second order: with a 5 deg
+# gyrocompass sigma the error along the hole is D (1 - cos dpsi), so the
+# NEES is about x + x^2 / 3 with x = (dpsi / sigma)^2 (mean 2 if the
+# azimuth sigma is right; 1.30 + 1.30^2 = 3.0 with the measured azimuth
+# ANEES, as measured), and the mean of 30 such draws has a standard
+# deviation of 0.83 (Var(x + x^2/3) = 2 + 96/9 + 8 for chi-square x), not
+# the 0.36 the 2-dof band assumes. Bounds: the azimuth in the band on every
+# inclined station; the inclination's mean below the band's top; the
+# horizontal mean ANEES below 2 + 2 x 0.83 = 3.66 (an azimuth sigma 1.25x
+# optimistic, ANEES 1.56 at the band's top, would give 4.0); no more than one station's TVD above the
+# band (before the station's state was taken 5 s before the end of its
+# stationary period, cli/stations.h, 4 of 12 were: the ZUPTs held the
+# position while a slow start of the pipe went undetected; the depth as
+# window speeds put 11 of 12 above).
 # About 140 s (30 simulations and replays; label soak, so not in the asan
 # phase of .ci/run). Double build only: the listing's arithmetic is double
 # in both builds, and the float core is held to the double one by the soak
@@ -153,7 +164,8 @@ if(NOT BORENAV_REAL_FLOAT)
                    -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn
                    -DDIR=${bn_az_dir}/stations_mc -DRUNS=30 -DRATE=10 -DFORM=rates
                    -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
-                   "-DBOUNDS=azi_in_band_min=100;hor_above_max=10;inc_anees_max=1.566;tvd_anees_max=1;min_runs=30"
+                   -DDEPTH_NOISE=0.005 -DDEPTH_STILL=0.03
+                   "-DBOUNDS=azi_in_band_min=100;hor_anees_max=3.66;inc_anees_max=1.566;tvd_above_max=10;min_runs=30"
                    -P ${CMAKE_CURRENT_LIST_DIR}/scripts/station_mc.cmake)
   set_tests_properties(accuracy.stations_monte_carlo_30 PROPERTIES LABELS "accuracy;soak" TIMEOUT 1800)
 endif()

@@ -7,13 +7,39 @@
 #   -DRATE=log rate (Hz) -DFORM=rates|increments -DLAT -DLON -DH
 #   -DBOUNDS="name=value;..."  (azimuth_check's bounds)
 #   -DIMU=spec: the simulated IMU (default ln200; the filter keeps ln200)
+#   -DDEPTH_NOISE=m -DDEPTH_PPM=p: the simulated depth log's reading error and
+#   scale error sigma (default exact), told to the filter as --depth-sigma and
+#   --depth-scale-ppm; -DDEPTH_STILL=m the ZUPT veto's --depth-still-m
+#   (default 0.0003: exact readings)
+#   -DHOLE_LINE=m|off: --hole-line (default 0.01 m)
 # Replay settings (docs/accuracy.md, "Azimuth"): --align-seconds 110 (the
 # scenarios start with 120 s at rest), ZUPT/ZARU vetoed by the depth,
-# along-hole speed, borehole constraint 0.01 m/s, ZUPT sigma 0.01 m/s, the
+# measured depth, borehole constraint 0.01 m/s and as position (--hole-line
+# 0.01 m), ZUPT sigma 0.01 m/s, the
 # noise model fixed (no vibration in these runs).
 #   or -DLOG=log -DTRUTH=truth.csv -DDEPTH=depth.csv: replay these (kept)
 #   instead of simulating SCN
 file(MAKE_DIRECTORY ${DIR})
+set(sim_depth "")
+set(rep_depth "")
+if(DEFINED DEPTH_NOISE)
+  list(APPEND sim_depth --depth-noise ${DEPTH_NOISE})
+  list(APPEND rep_depth --depth-sigma ${DEPTH_NOISE})
+endif()
+if(DEFINED DEPTH_PPM)
+  list(APPEND sim_depth --depth-scale-ppm ${DEPTH_PPM})
+  list(APPEND rep_depth --depth-scale-ppm ${DEPTH_PPM})
+endif()
+if(NOT DEFINED HOLE_LINE)
+  set(HOLE_LINE 0.01)
+endif()
+set(hl_opt "")
+if(NOT HOLE_LINE STREQUAL "off")
+  set(hl_opt --hole-line ${HOLE_LINE})
+endif()
+if(NOT DEFINED DEPTH_STILL)
+  set(DEPTH_STILL 0.0003)
+endif()
 set(form_opt "")
 if(FORM STREQUAL "increments")
   set(form_opt --increments)
@@ -33,6 +59,7 @@ else()
   endif()
   execute_process(COMMAND ${BN} simulate ${SCN} --imu ${IMU} --seed ${SEED} --time-column
                           -o ${log} --truth ${truth} --truth-rate 10 --depth ${depth}
+                          ${sim_depth}
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "simulate failed (${rc}): ${err}")
@@ -41,7 +68,7 @@ endif()
 execute_process(COMMAND ${BN} replay ${log} ${time_opt} ${form_opt} --rate ${RATE}
                         --lat ${LAT} --lon ${LON} --height ${H} --align-seconds 110
                         --zupt auto --zupt-sigma 0.01 --survey-noise --depth ${depth}
-                        --depth-still-m 0.0003 --borehole 0.01 --no-noise-adaptation
+                        --depth-still-m ${DEPTH_STILL} ${rep_depth} --borehole 0.01 ${hl_opt} --no-noise-adaptation
                         --stations auto --survey-out ${DIR}/stations.csv --output-rate 1
                         -o ${DIR}/traj.csv
                 RESULT_VARIABLE rc ERROR_VARIABLE err)

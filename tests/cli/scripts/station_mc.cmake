@@ -5,11 +5,18 @@
 # BOUNDS. The listings are kept, the truths, depth logs and trajectories removed.
 #   -DBN=borenav -DMC=station_mc -DSCN=scenario
 #   -DDIR=dir -DRUNS=n -DRATE -DFORM -DLAT -DLON -DH -DBOUNDS="name=value;..."
+#   -DDEPTH_NOISE, -DDEPTH_PPM, -DDEPTH_STILL, -DHOLE_LINE: passed to azimuth.cmake
 set(pairs "")
+set(depth_opts "")
+foreach(v DEPTH_NOISE DEPTH_PPM DEPTH_STILL HOLE_LINE)
+  if(DEFINED ${v})
+    list(APPEND depth_opts -D${v}=${${v}})
+  endif()
+endforeach()
 foreach(seed RANGE 1 ${RUNS})
   execute_process(COMMAND ${CMAKE_COMMAND} -DBN=${BN} -DSCN=${SCN}
                           -DDIR=${DIR}/${seed} -DSEED=${seed} -DRATE=${RATE} -DFORM=${FORM}
-                          -DLAT=${LAT} -DLON=${LON} -DH=${H} -DBOUNDS=
+                          -DLAT=${LAT} -DLON=${LON} -DH=${H} -DBOUNDS= ${depth_opts}
                           -P ${CMAKE_CURRENT_LIST_DIR}/azimuth.cmake
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rc EQUAL 0)
