@@ -50,6 +50,9 @@ const char *const kHelp =
     "  --attitude P,R,A    start pitch, roll, azimuth (deg; conventions.md):\n"
     "                      -90 <= P <= 90, -180 <= R <= 180, 0 <= A < 360\n"
     "Options:\n"
+    "  --start-sigma M     1-sigma of the start position given by --lat, --lon,\n"
+    "                      --height (m, each axis; default 0.01): the filter's\n"
+    "                      position prior, which nothing inertial observes\n"
     "  --time-column       each line starts with t_s (s), the END of its interval;\n"
     "                      times must increase; a gap > 1.5/rate is warned about\n"
     "                      and bridged: the lost motion is estimated from the\n"
@@ -206,7 +209,7 @@ struct options {
   // drilling aids and survey output
   std::string depth, stations, survey_out, witsml;
   double depth_sigma = 0.02, depth_scale_ppm = 0.0, borehole_sigma = 0.0, bit_offset = 0.0;
-  double hole_line_m = 0.0;
+  double hole_line_m = 0.0, start_sigma_m = 0.01;
   double depth_window_s = 10.0, depth_still_m = 0.002;
   double lever[3] = {0, 0, 0}, min_station_s = 10.0;
   tie_on tie;
@@ -302,6 +305,8 @@ int parse_options(int argc, char **argv, options &o)
     } else if (a == "--height") {
       ok = value(v) && number_in(a, v, -2e4, false, 1e5, false, "m", o.h_m, err);
       o.have_h = ok;
+    } else if (a == "--start-sigma") {
+      ok = value(v) && number_in(a, v, 0, true, 1e4, false, "m", o.start_sigma_m, err);
     } else if (a == "--attitude") {
       ok = value(v);
       if (ok) {
@@ -897,7 +902,10 @@ int cmd_replay(int argc, char **argv)
   }
   // the borehole constraint as position (bn_ekf.h, "The hole-line states")
   if (o.hole_line_m > 0.0) ncfg.ekf.hole_line = 1;
-  for (int i = 0; i < 3; ++i) ncfg.ekf.tool_axis_b[i] = a_b[i];
+  for (int i = 0; i < 3; ++i) {
+    ncfg.ekf.tool_axis_b[i] = a_b[i];
+    ncfg.ekf.p0_pos_m[i] = static_cast<bn_real>(o.start_sigma_m);
+  }
   bn_nav nav;
   bn_status st = bn_nav_init(&nav, &ncfg, &x0);
   if (st != BN_OK) {

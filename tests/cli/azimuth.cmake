@@ -137,9 +137,10 @@ bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
 # chi-square distribution (tests/common/chi2.h). Measured (22 Dec 2026):
 # azimuth 1.19-1.36 on all 10 inclined stations (in the band); inclination
 # mean 1.18 (the vertical stations 2.4-2.5: the tilt's length, not
-# Gaussian); TVD 0.005-0.75, none above the band, half below (the start
-# height is exact while the filter is told 1 cm: the datum's sigma with no
-# error behind it); horizontal 2.0-2.98 on the inclined stations, 9 of 12
+# Gaussian); TVD 0.009-1.05, none above the band, 8 of 12 in it, the first
+# four below (the simulated start is exact, the filter told 1 mm by
+# --start-sigma 0.001; with the default 1 cm, 0.005-0.75 and half below:
+# the datum's sigma with no error behind it); horizontal 2.0-2.98 on the inclined stations, 9 of 12
 # above the Gaussian band. That is the heading's second order: with a 5 deg
 # gyrocompass sigma the error along the hole is D (1 - cos dpsi), so the
 # NEES is about x + x^2 / 3 with x = (dpsi / sigma)^2 (mean 2 if the
@@ -153,7 +154,8 @@ bn_az_test(iscwsa2 iscwsa2.scn 7 10 rates 28 0 0
 # band (before the station's state was taken 5 s before the end of its
 # stationary period, cli/stations.h, 4 of 12 were: the ZUPTs held the
 # position while a slow start of the pipe went undetected; the depth as
-# window speeds put 11 of 12 above).
+# window speeds put 11 of 12 above) and at least 60 % of them in it (the
+# 1 cm start prior leaves 50 %, the window speeds 8 %).
 # About 140 s (30 simulations and replays; label soak, so not in the asan
 # phase of .ci/run). Double build only: the listing's arithmetic is double
 # in both builds, and the float core is held to the double one by the soak
@@ -164,8 +166,8 @@ if(NOT BORENAV_REAL_FLOAT)
                    -DSCN=${PROJECT_SOURCE_DIR}/data/sim/single.scn
                    -DDIR=${bn_az_dir}/stations_mc -DRUNS=30 -DRATE=10 -DFORM=rates
                    -DLAT=51.0794278 -DLON=-114.132858 -DH=1106.6
-                   -DDEPTH_NOISE=0.005 -DDEPTH_STILL=0.03
-                   "-DBOUNDS=azi_in_band_min=100;hor_anees_max=3.66;inc_anees_max=1.566;tvd_above_max=10;min_runs=30"
+                   -DDEPTH_NOISE=0.005 -DDEPTH_STILL=0.03 -DSTART_SIGMA=0.001
+                   "-DBOUNDS=azi_in_band_min=100;hor_anees_max=3.66;inc_anees_max=1.566;tvd_above_max=10;tvd_in_band_min=60;min_runs=30"
                    -P ${CMAKE_CURRENT_LIST_DIR}/scripts/station_mc.cmake)
   set_tests_properties(accuracy.stations_monte_carlo_30 PROPERTIES LABELS "accuracy;soak" TIMEOUT 1800)
 endif()

@@ -65,6 +65,8 @@ bn_replay_expect(lon_range 2 "--lon: 200 is out of the valid range \\[-180, 180\
                  "${bn_sample_log}|--rate|1|--lat|51|--lon|200|--height|0|--attitude|0,0,0")
 bn_replay_expect(height_range 2 "--height: 1e6 is out of the valid range \\[-20000, 100000\\] m"
                  "${bn_sample_log}|--rate|1|--lat|51|--lon|-114|--height|1e6|--attitude|0,0,0")
+bn_replay_expect(start_sigma_range 2 "--start-sigma: 0 is out of the valid range \\(0, 10000\\] m"
+                 "${bn_sample_log}|--rate|1|--lat|51|--lon|-114|--height|0|--attitude|0,0,0|--start-sigma|0")
 bn_replay_expect(attitude_count 2 "--attitude: '1,2' is not PITCH,ROLL,AZIMUTH"
                  "${bn_sample_log}|--rate|1|--lat|51|--lon|-114|--height|0|--attitude|1,2")
 bn_replay_expect(azimuth_range 2 "--attitude azimuth: 360 is out of the valid range \\[0, 360\\) deg"

@@ -12,6 +12,7 @@
 #   --depth-scale-ppm; -DDEPTH_STILL=m the ZUPT veto's --depth-still-m
 #   (default 0.0003: exact readings)
 #   -DHOLE_LINE=m|off: --hole-line (default 0.01 m)
+#   -DSTART_SIGMA=m: --start-sigma (default the replay's, 0.01 m)
 # Replay settings (docs/accuracy.md, "Azimuth"): --align-seconds 110 (the
 # scenarios start with 120 s at rest), ZUPT/ZARU vetoed by the depth,
 # measured depth, borehole constraint 0.01 m/s and as position (--hole-line
@@ -36,6 +37,9 @@ endif()
 set(hl_opt "")
 if(NOT HOLE_LINE STREQUAL "off")
   set(hl_opt --hole-line ${HOLE_LINE})
+endif()
+if(DEFINED START_SIGMA)
+  list(APPEND rep_depth --start-sigma ${START_SIGMA})
 endif()
 if(NOT DEFINED DEPTH_STILL)
   set(DEPTH_STILL 0.0003)

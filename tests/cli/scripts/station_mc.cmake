@@ -5,10 +5,10 @@
 # BOUNDS. The listings are kept, the truths, depth logs and trajectories removed.
 #   -DBN=borenav -DMC=station_mc -DSCN=scenario
 #   -DDIR=dir -DRUNS=n -DRATE -DFORM -DLAT -DLON -DH -DBOUNDS="name=value;..."
-#   -DDEPTH_NOISE, -DDEPTH_PPM, -DDEPTH_STILL, -DHOLE_LINE: passed to azimuth.cmake
+#   -DDEPTH_NOISE, -DDEPTH_PPM, -DDEPTH_STILL, -DHOLE_LINE, -DSTART_SIGMA: passed to azimuth.cmake
 set(pairs "")
 set(depth_opts "")
-foreach(v DEPTH_NOISE DEPTH_PPM DEPTH_STILL HOLE_LINE)
+foreach(v DEPTH_NOISE DEPTH_PPM DEPTH_STILL HOLE_LINE START_SIGMA)
   if(DEFINED ${v})
     list(APPEND depth_opts -D${v}=${${v}})
   endif()
