@@ -204,14 +204,25 @@ static void calibrate_clock(void)
 static bn_ekf g_f, g_f0;
 static bn_nav_state g_x;
 
-/* a filter after 10 s at rest with ZUPTs: a representative, dense P */
-static void filter_setup(int scale)
+/* a filter after 10 s at rest with ZUPTs: a representative, dense P.
+ * mode 0: 15 states, 1: 21 (scale factors), 2: 19 (15 + the along-hole
+ * distance + the hole line: replay --depth --hole-line), 3: 26 (all) */
+static void filter_setup(int mode)
 {
   bn_ekf_cfg c = bn_ekf_cfg_default();
   const bn_earth *E = bn_earth_wgs84();
   int e, j;
-  c.scale_states = (uint8_t)scale;
+  c.scale_states = (uint8_t)(mode == 1 || mode == 3);
+  if (mode >= 2) {
+    c.along_hole = (uint8_t)(mode == 3 ? 2 : 1);
+    c.md_scale_sigma = BN_R(1e-4);
+    c.hole_line = 1;
+  }
   bn_ekf_init(&g_f, &c);
+  if (mode >= 2) {
+    bn_ekf_along_hole_start(&g_f, 100.0, BN_R(0.02));
+    bn_ekf_hole_line_start(&g_f, NULL, BN_R(0.01));
+  }
   init_state(&g_x);
   g_x.v_l[0] = g_x.v_l[1] = BN_R(0.0);
   make_rest_samples();
@@ -257,8 +268,10 @@ static double c_predict(long n, int scale)
 }
 static double c_predict15(long n) { return c_predict(n, 0); }
 static double c_predict21(long n) { return c_predict(n, 1); }
+static double c_predict19(long n) { return c_predict(n, 2); }
+static double c_predict26(long n) { return c_predict(n, 3); }
 
-enum { U_ZUPT, U_ZARU, U_HEIGHT, U_AXIAL, U_BOREHOLE };
+enum { U_ZUPT, U_ZARU, U_HEIGHT, U_AXIAL, U_BOREHOLE, U_DEPTH, U_HOLE_LINE };
 
 static double c_update(long n, int kind, int scale)
 {
@@ -283,6 +296,8 @@ static double c_update(long n, int kind, int scale)
       case U_AXIAL:
         bn_ekf_update_body_velocity_dir(&g_f, &g_x, axis, BN_R(0.0), BN_R(0.01), inf);
         break;
+      case U_DEPTH: bn_ekf_update_along_hole(&g_f, 100.0, BN_R(0.02), inf); break;
+      case U_HOLE_LINE: bn_ekf_update_hole_line(&g_f, NULL, BN_R(0.01), inf); break;
       default: /* the borehole constraint: two directions across the axis */
         bn_ekf_update_body_velocity_dir(&g_f, &g_x, xt, BN_R(0.0), BN_R(0.01), &inf[0]);
         bn_ekf_update_body_velocity_dir(&g_f, &g_x, zt, BN_R(0.0), BN_R(0.01), &inf[1]);
@@ -304,6 +319,9 @@ static double c_zupt21(long n) { return c_update(n, U_ZUPT, 1); }
 static double c_zaru21(long n) { return c_update(n, U_ZARU, 1); }
 static double c_height21(long n) { return c_update(n, U_HEIGHT, 1); }
 static double c_axial21(long n) { return c_update(n, U_AXIAL, 1); }
+static double c_depth19(long n) { return c_update(n, U_DEPTH, 2); }
+static double c_hole_line19(long n) { return c_update(n, U_HOLE_LINE, 2); }
+static double c_zupt19(long n) { return c_update(n, U_ZUPT, 2); }
 
 static double c_feedback(long n)
 {
@@ -372,6 +390,11 @@ static const bench_case kCases[] = {
     {"zaru21", "bn_ekf_update_zaru", 1, c_zaru21, 100000, "ZARU (3 scalar updates), 21 states"},
     {"height21", "bn_ekf_update_height", 1, c_height21, 200000, "height (1 scalar update), 21 states"},
     {"axial21", "bn_ekf_update_body_velocity_dir", 1, c_axial21, 200000, "axial speed (1 scalar update), 21 states"},
+    {"predict19", "bn_ekf_predict", 1, c_predict19, 10000, "bn_ekf_predict, 19 states (15 + along-hole + hole line)"},
+    {"predict26", "bn_ekf_predict", 1, c_predict26, 10000, "bn_ekf_predict, 26 states (all)"},
+    {"zupt19", "bn_ekf_update_zupt", 1, c_zupt19, 100000, "ZUPT (3 scalar updates), 19 states"},
+    {"depth19", "bn_ekf_update_along_hole", 1, c_depth19, 200000, "depth reading (1 scalar update), 19 states"},
+    {"hole_line19", "bn_ekf_update_hole_line", 1, c_hole_line19, 100000, "hole line (3 scalar updates), 19 states"},
     {"feedback", "bn_ekf_feedback", 1, c_feedback, 200000, "bn_ekf_feedback, 15 states"},
     {"nav_step", "bn_nav_step", 1, c_nav_step, 400000, "bn_nav_step at rest (400 Hz, 10 Hz predict, ZUPT+ZARU), per sample"},
 };

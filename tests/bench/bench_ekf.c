@@ -1,6 +1,7 @@
 /*
- * bench_ekf: ns per filter prediction (15 and 21 states) and per scalar
- * update, ns per bn_ekf_accumulate, ns per bn_nav_step (the whole per-sample
+ * bench_ekf: ns per filter prediction and per scalar update with 15 and 21
+ * states and with the drilling states (19: 15 + the along-hole distance +
+ * the hole line, what `replay --depth --hole-line` runs; 26: all of them), ns per bn_ekf_accumulate, ns per bn_nav_step (the whole per-sample
  * path at 400 Hz with a 10 Hz prediction and ZUPT/ZARU at rest), and the
  * struct sizes.  A benchmark program, not a test:
  * `build/default/tests/bench_ekf [reps]`; figures in docs/benchmarks.md.
@@ -24,12 +25,23 @@ static double now_s(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void setup(bn_ekf *f, bn_nav_state *x, int scale)
+/* mode 0: 15 states, 1: 21 (scale factors), 2: 19 (15 + along-hole 1 +
+ * hole line 3), 3: 26 (21 + along-hole 2 + hole line 3) */
+static void setup(bn_ekf *f, bn_nav_state *x, int mode)
 {
   bn_ekf_cfg c = bn_ekf_cfg_default();
   bn_real v0[3] = {0, 0, 0};
-  c.scale_states = (uint8_t)scale;
+  c.scale_states = (uint8_t)(mode == 1 || mode == 3);
+  if (mode >= 2) {
+    c.along_hole = (uint8_t)(mode == 3 ? 2 : 1);
+    c.md_scale_sigma = BN_R(1e-4);
+    c.hole_line = 1;
+  }
   bn_ekf_init(f, &c);
+  if (mode >= 2) {
+    bn_ekf_along_hole_start(f, 100.0, BN_R(0.02));
+    bn_ekf_hole_line_start(f, NULL, BN_R(0.01));
+  }
   bn_nav_state_set(x, BN_R(0.8915), BN_R(-1.992), BN_R(1106.6), v0, BN_R(0.01), BN_R(0.02), BN_R(1.7));
 }
 
@@ -55,7 +67,7 @@ int main(int argc, char **argv)
   printf("bench_ekf: bn_real = %s\n", BN_REAL_IS_FLOAT ? "float" : "double");
   printf("  sizeof(bn_ekf) = %u bytes, sizeof(bn_nav) = %u bytes\n", (unsigned)sizeof(bn_ekf),
          (unsigned)sizeof(bn_nav));
-  for (scale = 0; scale <= 1; ++scale) {
+  for (scale = 0; scale <= 3; ++scale) {
     setup(&f, &x, scale);
     t0 = now_s();
     for (k = 0; k < reps; ++k) {
@@ -69,7 +81,7 @@ int main(int argc, char **argv)
       for (k = 0; k < reps * 40; ++k) bn_ekf_accumulate(&f, &x, E, &s);
       acc_ns = (now_s() - ta0) / (double)(reps * 40) * 1e9;
       pred_ns = (t1 - t0) / (double)reps * 1e9 - 40.0 * acc_ns;
-      printf("  %d states: accumulate %.1f ns/sample, predict %.0f ns\n", scale ? 21 : 15, acc_ns,
+      printf("  %d states: accumulate %.1f ns/sample, predict %.0f ns\n", (int)f.n, acc_ns,
              pred_ns);
     }
     {
@@ -82,7 +94,7 @@ int main(int argc, char **argv)
         sink += (double)inf.innov;
       }
       t1 = now_s();
-      printf("  %d states: scalar update (Joseph, O(n^2)) %.0f ns\n", scale ? 21 : 15,
+      printf("  %d states: scalar update (Joseph, O(n^2)) %.0f ns\n", (int)f.n,
              (t1 - t0) / (double)(reps * 10) * 1e9);
     }
   }
