@@ -112,11 +112,14 @@ bn_az_test(rotary rotary_well.scn 1 100 increments ${bn_az_site}
 # The industry anchor: a well of ISCWSA #2's profile at 28 deg N
 # (data/sim/iscwsa2.scn, two-position stations, 31 h at 10 Hz, seed 7;
 # a few minutes). Standard MWD (ISCWSA MWD model) gives a 1-sigma ellipse
-# of 8.5 x 2.8 m at TD. Measured: filter ellipse 2.46 x 1.80 m, actual
-# horizontal error 0.49 m, azimuth rms 0.17 deg over 113 inclined stations
-# (seeds 1-5 and 7: docs/accuracy.md, rms 3.6 m, mean NEES 2.3; the 8.5 m
-# bound is per seed); station inclination mean (error/sigma)^2 2.09 (4.67
-# before the feedback turned the accelerometer errors' covariance, bn_ekf.h).
+# of 8.5 x 2.8 m at TD. Measured (22 Dec 2026, depth as distance and the
+# hole line): filter ellipse 2.18 x 0.58 m (2.46 x 1.80 with the depth as
+# window speeds), actual horizontal error 0.79 m (0.49), azimuth rms 0.17
+# deg over 113 inclined stations (seeds 1-5 and 7: docs/accuracy.md, rms
+# 3.35 m, mean NEES at TD 3.56, the cross-track axis 1.5x optimistic; the
+# 8.5 m bound is per seed); station inclination mean (error/sigma)^2 2.25
+# (2.09 before; 4.67 before the feedback turned the accelerometer errors'
+# covariance, bn_ekf.h).
 # Bounds: the ellipse's semi-major axis below MWD's semi-minor (2.8 m: the
 # filter's own 1-sigma beats MWD in every direction), the actual error
 # below MWD's semi-major (8.5 m), azimuth rms 0.5 deg (about 2x),
