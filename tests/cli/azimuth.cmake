@@ -56,8 +56,10 @@ bn_az_test(two_position twopos.scn 1 10 rates ${bn_az_site}
 
 # Single-position stations on the same well (data/sim/single.scn, seed 2:
 # gyro biases -0.88, -2.07, -0.80 deg/h, a 2-sigma east bias at the start's
-# heading). Measured: azimuth rms 8.83 deg, mean (error/sigma)^2 2.8, position
-# NEES 4.3: the physical limit holds, no station removes the east bias
+# heading). Measured: azimuth rms 8.73 deg, mean (error/sigma)^2 2.8, position
+# NEES 5.0 (22 Dec 2026, the depth as distance and the hole line: the
+# ellipse's along-hole axis is narrower; 8.83 deg, 2.8 and 4.3 before):
+# the physical limit holds, no station removes the east bias
 # (e_b . b / (We cos lat) is 10 deg for this draw at the start), and the
 # filter's sigma (5.2 deg, flat along the well) says so. Before F took its
 # specific force from the rows' velocity (bn_ekf.h) the NEES were 3.8 and
@@ -71,7 +73,8 @@ bn_az_test(single_position single.scn 2 10 rates ${bn_az_site}
 
 # The same on seed 3, the draw where the old F's heading information showed
 # most (station azimuth NEES 9.9, position 12.9, azimuth rms 11.2 deg).
-# Measured: azimuth rms 5.12 deg, NEES 0.91, position NEES 1.09. Bounds:
+# Measured: azimuth rms 5.23 deg, NEES 0.95, position NEES 1.15 (5.12,
+# 0.91, 1.09 with the depth as window speeds). Bounds:
 # both NEES at most 3 (about 3x the measured, a third of the old F's),
 # rms at most 15 deg.
 bn_az_test(single_position_3 single.scn 3 10 rates ${bn_az_site}
