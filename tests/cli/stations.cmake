@@ -2,12 +2,12 @@
 # the error-free well of data/sim/well.scn simulated at 100 Hz (increments)
 # with its depth log, replayed with ZUPT (vetoed while the depth moves, with
 # --depth-still-m 0.3 mm for this 0.1 mm-quantised depth log), the
-# along-hole speed and the borehole constraint, stations taken at each
-# connection.  Measured: inclination within 1e-4 deg, azimuth within
-# 0.048 deg (the ZARU's gyrocompass information is weak: ARW/(We cos lat
-# sqrt(T)) = 2.3 deg per 2-min station, and the start's azimuth sigma is
-# 0.57 deg), the INS position within 1.3 cm horizontally and 2 mm
-# vertically, the minimum-curvature position within 0.14 m of the true
+# along-hole distance and the borehole constraint, stations taken at each
+# connection.  Measured (22 Dec 2026): inclination within 1e-4 deg,
+# azimuth within 0.046 deg (the ZARU's gyrocompass information is weak:
+# ARW/(We cos lat sqrt(T)) = 2.3 deg per 2-min station, and the start's
+# azimuth sigma is 0.57 deg), the INS position within 1.2 cm horizontally
+# and 1 mm vertically (1.3 cm and 2 mm with the depth as window speeds), the minimum-curvature position within 0.14 m of the true
 # path (minimum curvature over stations 28.5 m apart is not the simulated
 # arc).  Tolerances: 1e-3 deg, 0.1 deg, 3 cm, 0.2 m.
 add_executable(station_check ${CMAKE_CURRENT_LIST_DIR}/station_check.cpp)
