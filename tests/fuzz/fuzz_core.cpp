@@ -1,8 +1,10 @@
 // fuzz_core.cpp: the core's per-sample step fed arbitrary bytes as samples
 // (dt and the six increments from the bytes: near nominal, or NaN, +-Inf,
 // huge, tiny, denormal, zero, negative, any 8-byte double).  Built twice:
-// BN_FUZZ_CORE 0 runs bn_mech_step, 1 runs bn_nav_step (with the aids and
-// the forced stationary decision also driven by the bytes).
+// BN_FUZZ_CORE 0 runs bn_mech_step, 1 runs bn_nav_step (with the aids --
+// height, axial speed, borehole, and with header bits 6-7 = 01 the depth reading
+// and the hole line -- and the forced stationary decision also driven by
+// the bytes).
 // Checked, per step (the contracts of bn_mech.h / bn_nav.h): no crash or
 // undefined behaviour; a rejected sample leaves the instance bit-identical
 // (bn_mech: any error status; bn_nav: BN_E_ARG / BN_E_NANINF / BN_E_RANGE,
@@ -140,6 +142,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   cfg.zupt_on = ((hdr >> 3) & 1) == 0;
   cfg.zaru = ((hdr >> 4) & 1) == 0;
   cfg.adapt_noise = ((hdr >> 5) & 1) == 0;
+  // header bits 6-7 = 01: the drilling states (the along-hole distance and
+  // the hole line, bn_ekf.h); then ops 246 and 247 are a depth reading and
+  // a hole-line update instead of axial speeds (the corpus of before has no
+  // header with those bits, and runs as it did)
+  const bool drilling = ((hdr >> 6) & 3) == 1;
+  if (drilling) {
+    cfg.ekf.along_hole = 1;
+    cfg.ekf.hole_line = 1;
+  }
   static bn_nav n;  // large: not on the stack
   BN_FUZZ_CHECK(bn_nav_init(&n, &cfg, &x0) == BN_OK);
   if (trace && std::getenv("BN_FUZZ_TRACE_P")) n.ekf.hook = trace_hook;
@@ -196,6 +207,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       const bn_real sig = static_cast<bn_real>(in.value(0.1));
       const bn_status st = bn_nav_aid_height(&n, h, sig);
       if (trace) std::fprintf(stderr, "%d: height %g sigma %g -> %d\n", k, h, double(sig), int(st));
+    } else if (drilling && op == 246) {
+      const double md = in.value(100.0);
+      const bn_real sig = static_cast<bn_real>(in.value(0.02));
+      const bn_status st = bn_nav_aid_depth(&n, md, sig);
+      if (trace) std::fprintf(stderr, "%d: depth %g sigma %g -> %d\n", k, md, double(sig), int(st));
+    } else if (drilling && op == 247) {
+      const bn_real lever[3] = {static_cast<bn_real>(in.value(0.01)), BN_R(0.0), BN_R(0.0)};
+      const bn_real sig = static_cast<bn_real>(in.value(0.01));
+      const bn_status st = bn_nav_aid_hole_line(&n, lever, sig);
+      if (trace)
+        std::fprintf(stderr, "%d: hole line lever %g sigma %g -> %d\n", k, double(lever[0]),
+                     double(sig), int(st));
     } else if (op < 248) {
       const bn_real a[3] = {BN_R(0.0), BN_R(0.0), BN_R(1.0)};
       const bn_real v = static_cast<bn_real>(in.value(0.0));
