@@ -42,8 +42,10 @@
  * windows share a reading, so the speeds' errors are (e_k - e_k-1) / T,
  * and a filter that takes them as independent lets the along-hole
  * position wander as a random walk of 2 sigma^2 per window, while the
- * true error telescopes to e_N - e_0 (docs/drilling.md; measured: the TVD
- * sigma 2-4x the actual error over 30 seeds, docs/accuracy.md).  Here each
+ * true error telescopes to e_N - e_0 (docs/drilling.md; measured over 30
+ * seeds, docs/accuracy.md: with an exact depth log the TVD sigma was 2-4x
+ * the actual error, with 5 mm readings 92 % of the stations were
+ * optimistic, TVD ANEES 2.61).  Here each
  * reading enters once, and the along-hole error stays at the reading's
  * plus the scale's k D.
  *
@@ -54,7 +56,8 @@
  * where the borehole constraint's white velocity noise (bn_nav_aid_borehole)
  * lets the filter's cross-track and vertical position random-walk (its
  * variance grows by about sigma_v^2 T per epoch: measured 0.065 m of TVD
- * sigma at the 300 m well's TD for 0.01 m of error, docs/accuracy.md).  The
+ * sigma at the 300 m well's TD with sigma_v 0.01 m/s at 10 Hz, seed 5,
+ * docs/accuracy.md).  The
  * filter integrates (3 states, l frame, bn_real q_hl)
  *   q = integral of (I - a_l a_l^T) v dt,
  * whose truth is that excursion, and a reading "q = the lever arm's own
