@@ -48,7 +48,8 @@ void station_builder::epoch(double t, bool stationary, const bn_nav &nav, double
       md_last_ = md;  // the station's depth: where the pipe stopped
     }
     ++n_in_;
-    sums e;
+    recent_.emplace_back();  // in place: a bn_nav is 27 kB, copied once
+    sums &e = recent_.back();
     for (int i = 0; i < 3; ++i) {
       e.f[i] = fsum[i];
       e.w[i] = wsum[i];
@@ -57,7 +58,6 @@ void station_builder::epoch(double t, bool stationary, const bn_nav &nav, double
     e.dt = dt;
     e.t = t;
     e.nav = nav;
-    recent_.push_back(e);
     while (recent_.size() > 1 && recent_.front().t < t - lag_s) take_oldest();  // surely stationary
   } else if (in_) {
     in_ = false;

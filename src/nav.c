@@ -441,7 +441,23 @@ static void bn_nav_lin_velocity(bn_nav *n)
   n->v_lin_ok = 1;
 }
 
-/* An along-hole or borehole aid gave the axis a_b (and the lever arm). */
+static const bn_real bn_zero3[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
+
+/* A lever arm for the borehole and hole-line aids (NULL: none): kept for
+ * the rows' velocity of the epochs after (bn_nav.h), so refused when not
+ * finite or beyond a tool's radius rather than carried into F. */
+static bn_status bn_nav_lever_check(const bn_real lever_b_m[3])
+{
+  if (!lever_b_m) return BN_OK;
+  if (!bn_isfinite(lever_b_m[0]) || !bn_isfinite(lever_b_m[1]) || !bn_isfinite(lever_b_m[2]))
+    return BN_E_NANINF;
+  if (!(bn_v3_dot(lever_b_m, lever_b_m) <= BN_NAV_LEVER_MAX_M * BN_NAV_LEVER_MAX_M))
+    return BN_E_RANGE;
+  return BN_OK;
+}
+
+/* An along-hole or borehole aid gave the axis a_b (and the lever arm;
+ * NULL: the last one stays, as for a depth reading, which has none). */
 static void bn_nav_axis_seen(bn_nav *n, const bn_real a_b[3], const bn_real lever_b_m[3])
 {
   bn_v3_copy(n->ax_b, a_b);
@@ -496,12 +512,8 @@ bn_status bn_nav_aid_hole_line(bn_nav *n, const bn_real lever_b_m[3], bn_real si
   int i;
   if (!n) return BN_E_ARG;
   if (!n->cfg.filter || !n->ekf.i_hl) return BN_E_STATE;
-  if (lever_b_m) {
-    if (!bn_isfinite(lever_b_m[0]) || !bn_isfinite(lever_b_m[1]) || !bn_isfinite(lever_b_m[2]))
-      return BN_E_NANINF;
-    if (!(bn_v3_dot(lever_b_m, lever_b_m) <= BN_NAV_LEVER_MAX_M * BN_NAV_LEVER_MAX_M))
-      return BN_E_RANGE;
-  }
+  st = bn_nav_lever_check(lever_b_m);
+  if (st != BN_OK) return st;
   /* the lever arm's offset across the axis, (I - a a^T) C r */
   bn_v3_set(p, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   if (lever_b_m) {
@@ -514,12 +526,12 @@ bn_status bn_nav_aid_hole_line(bn_nav *n, const bn_real lever_b_m[3], bn_real si
   }
   if (!n->ekf.hl_started) {
     st = bn_ekf_hole_line_start(&n->ekf, p, sigma_m);
-    if (st == BN_OK) bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m);
+    if (st == BN_OK) bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m ? lever_b_m : bn_zero3);
     return st;
   }
   st = bn_ekf_update_hole_line(&n->ekf, p, sigma_m, n->last_hole_line);
   if (st == BN_OK) {
-    bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m);
+    bn_nav_axis_seen(n, n->cfg.ekf.tool_axis_b, lever_b_m ? lever_b_m : bn_zero3);
     n->n_hole_line++;
   }
   return bn_nav_finish_aid(n, st);
@@ -530,17 +542,10 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
 {
   bn_status st, s2;
   bn_real q[4], C[3][3], vl[3];
-  static const bn_real zero[3] = {BN_R(0.0), BN_R(0.0), BN_R(0.0)};
   if (!n || !x_t_b || !y_t_b) return BN_E_ARG;
   if (!n->cfg.filter) return BN_E_STATE;
-  if (lever_b_m) {
-    /* kept for the rows' velocity of the epochs after (bn_nav.h): refused
-     * beyond a tool's radius rather than carried into F */
-    if (!bn_isfinite(lever_b_m[0]) || !bn_isfinite(lever_b_m[1]) || !bn_isfinite(lever_b_m[2]))
-      return BN_E_NANINF;
-    if (!(bn_v3_dot(lever_b_m, lever_b_m) <= BN_NAV_LEVER_MAX_M * BN_NAV_LEVER_MAX_M))
-      return BN_E_RANGE;
-  }
+  st = bn_nav_lever_check(lever_b_m);
+  if (st != BN_OK) return st;
   bn_nav_state_attitude(&n->mech.x, q);
   bn_q_to_dcm(q, C);
   /* the lever-arm velocity of the sensor: (w_ib - C_l2b w_ie) x r */
@@ -557,7 +562,7 @@ bn_status bn_nav_aid_borehole(bn_nav *n, const bn_real x_t_b[3], const bn_real y
                                          sigma_mps, &n->last_borehole[0]);
     s2 = bn_ekf_update_body_velocity_ref(&n->ekf, &n->mech.x, y_t_b, vr, bn_v3_dot(vl, y_t_b),
                                          sigma_mps, &n->last_borehole[1]);
-    if (st == BN_OK || s2 == BN_OK) bn_nav_axis_seen(n, a_b, lever_b_m ? lever_b_m : zero);
+    if (st == BN_OK || s2 == BN_OK) bn_nav_axis_seen(n, a_b, lever_b_m ? lever_b_m : bn_zero3);
   }
   bn_nav_count(n, n->last_borehole, 2);
   if (st == BN_OK || s2 == BN_OK) {

@@ -20,7 +20,9 @@
  *     velocity (the core before, bn_nav.h) the row's (dv x u) . phi term
  *     took 12 % off the E and N attitude sigmas in this one update
  *     (2.865 -> 2.531 deg; start sigmas 2 mm/s and 2.9 deg).
- *  4. A refused lever arm leaves nothing behind.
+ *  4. A refused lever arm leaves nothing behind (the borehole aid, and the
+ *     hole line, which shares its check; without a lever arm the hole line
+ *     leaves the rows' lever at none, as the borehole aid does).
  *  5. Measured depth as the along-hole distance (bn_nav_aid_depth; bn_ekf.h,
  *     "The along-hole states"): the hole of case 2 drilled for 2000 s at
  *     10 Hz, a depth reading every 10 s with a white error of 2 cm.  Each
@@ -334,7 +336,9 @@ static void test_axial_no_attitude_info(void)
  * refused and leaves nothing behind: the rows' velocity of the following
  * epochs (bn_nav.h) takes the lever of an accepted update only (the fuzz
  * reproducer regress_borehole_lever_huge: a -1e300 m lever carried into F
- * made P infinite at the next prediction). */
+ * made P infinite at the next prediction).  The hole line takes its lever
+ * through the same check, and without one (NULL) leaves the rows' lever
+ * at none, as the borehole aid does. */
 static void test_borehole_bad_lever(void)
 {
   bn_nav nav;
@@ -351,7 +355,14 @@ static void test_borehole_bad_lever(void)
   huge[0] = BN_REAL_IS_FLOAT ? (bn_real)1e30 : (bn_real)1e300;
   bn_nav_state_set(&x0, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, BN_R(0.0), BN_R(0.0), BN_R(0.0));
   bn_nav_state_set_position(&x0, lat0, lon0, h0);
+  cfg.ekf.hole_line = 1;
   bn_nav_init(&nav, &cfg, &x0);
+  check_true("hole line: lever beyond 1 m refused (BN_E_RANGE)",
+             bn_nav_aid_hole_line(&nav, far, BN_R(0.01)) == BN_E_RANGE);
+  check_true("hole line: infinite lever refused (BN_E_NANINF)",
+             bn_nav_aid_hole_line(&nav, bad, BN_R(0.01)) == BN_E_NANINF);
+  check_true("hole line: nothing kept from the refused calls",
+             nav.ax_set == 0 && nav.ekf.hl_started == 0 && nav.n_hole_line == 0);
   check_true("borehole: lever beyond 1 m refused (BN_E_RANGE)",
              bn_nav_aid_borehole(&nav, x_t, y_t, far, BN_R(0.01)) == BN_E_RANGE);
   check_true("borehole: infinite lever refused (BN_E_NANINF)",
@@ -381,6 +392,9 @@ static void test_borehole_bad_lever(void)
           isfinite((double)sol.sigma_att_rad[i])))
       finite = 0;
   check_true("borehole: the steps after refused levers stay finite", finite);
+  check_true("hole line: started without a lever arm, the rows' lever is none",
+             nav.lever_b_m[0] == ok_l[0] && bn_nav_aid_hole_line(&nav, NULL, BN_R(0.01)) == BN_OK &&
+                 nav.ekf.hl_started == 1 && nav.lever_b_m[0] == BN_R(0.0));
 }
 
 int main(void)

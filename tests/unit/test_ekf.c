@@ -405,6 +405,18 @@ static void test_scale_column_threshold(void)
   check_near("scale columns, 0.1 deg: inside the threshold, none", col[0] + col[1], 0.0, tol, 0.0);
 }
 
+/* The tool of cases 7 and 8: at rest at the site, pitched 20 deg, azimuth
+ * 60 deg; C its body-to-l matrix. */
+static void inclined_tool(bn_nav_state *x, bn_real C[3][3])
+{
+  const double d2r = PI / 180.0;
+  bn_real v0[3] = {0, 0, 0}, q[4];
+  bn_nav_state_set(x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(20.0 * d2r), 0,
+                   (bn_real)(60.0 * d2r));
+  bn_nav_state_attitude(x, q);
+  bn_q_to_dcm(q, C);
+}
+
 /* 7. The along-hole states. A tool pitched 20 deg, azimuth 60 deg, its z
  *    axis the hole's, moving at 0.05 m/s along it: 100 s at 10 Hz add 5 m
  *    to the distance.  With P_vv = sigma_v^2 I (and a tilt of 1e-6 rad, so
@@ -418,12 +430,12 @@ static void test_scale_column_threshold(void)
 static void test_along_hole(void)
 {
   const bn_earth *E = bn_earth_wgs84();
-  const double d2r = PI / 180.0, T = 0.1, sv = 0.01, sr = 0.02, ks = 1e-3;
+  const double T = 0.1, sv = 0.01, sr = 0.02, ks = 1e-3;
   const double tol = BN_REAL_IS_FLOAT ? 1e-5 : 1e-12;
   bn_ekf f;
   bn_ekf_cfg c = bn_ekf_cfg_default();
   bn_nav_state x;
-  bn_real v0[3] = {0, 0, 0}, C[3][3], q[4], a_l[3];
+  bn_real C[3][3], a_l[3];
   bn_sample s;
   double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0}, q2;
   int i, k;
@@ -439,10 +451,7 @@ static void test_along_hole(void)
   check_true("along-hole: init with 2 states", bn_ekf_init(&f, &c) == BN_OK && f.n == 17 && f.i_ah == 15);
   check_true("along-hole: an update before the start is refused",
              bn_ekf_update_along_hole(&f, 10.0, BN_R(0.02), NULL) == BN_E_STATE);
-  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(20.0 * d2r), 0,
-                   (bn_real)(60.0 * d2r));
-  bn_nav_state_attitude(&x, q);
-  bn_q_to_dcm(q, C);
+  inclined_tool(&x, C);
   for (i = 0; i < 3; ++i) {
     a_l[i] = C[i][2];
     x.v_l[i] = BN_R(0.05) * a_l[i];
@@ -540,11 +549,11 @@ static void test_along_hole(void)
 static void test_hole_line(void)
 {
   const bn_earth *E = bn_earth_wgs84();
-  const double d2r = PI / 180.0, T = 0.1, sv = 0.01, s0 = 0.02, u = 0.05, w = 0.003;
+  const double T = 0.1, sv = 0.01, s0 = 0.02, u = 0.05, w = 0.003;
   bn_ekf f;
   bn_ekf_cfg c = bn_ekf_cfg_default();
   bn_nav_state x;
-  bn_real v0[3] = {0, 0, 0}, C[3][3], qa[4], a_l[3], p_l[3], q[3], q0[3] = {BN_R(0.01), 0, 0};
+  bn_real C[3][3], a_l[3], p_l[3], q[3], q0[3] = {BN_R(0.01), 0, 0};
   bn_sample s;
   double g = (double)bn_earth_gravity(E, (bn_real)lat0, (bn_real)h0), z3[3] = {0, 0, 0}, q2;
   const double sba = (double)c.ba_sigma_mps2[0];
@@ -574,10 +583,7 @@ static void test_hole_line(void)
   bn_ekf_init(&f, &c);
   check_true("hole-line: an update before the start is refused",
              bn_ekf_update_hole_line(&f, NULL, BN_R(0.01), NULL) == BN_E_STATE);
-  bn_nav_state_set(&x, (bn_real)lat0, (bn_real)lon0, (bn_real)h0, v0, (bn_real)(20.0 * d2r), 0,
-                   (bn_real)(60.0 * d2r));
-  bn_nav_state_attitude(&x, qa);
-  bn_q_to_dcm(qa, C);
+  inclined_tool(&x, C);
   for (i = 0; i < 3; ++i) {
     a_l[i] = C[i][2];
     p_l[i] = C[i][1]; /* body y: across the axis */
